@@ -1,0 +1,31 @@
+// Conversions between OpenCV pictures and the accelerator's RGB555 frames.
+#pragma once
+
+#include "harris/pipeline.h"
+
+#include <opencv2/core.hpp>
+
+#include <stdexcept>
+#include <string>
+
+namespace imaging {
+
+// A picture that cannot be had (missing, unreadable, wrong shape); what() names it.
+class image_error : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// 8-bit BGR (or grey, or BGRA) picture to RGB555: each channel c8 >> 3, exactly.
+harris::image555 to_rgb555(const cv::Mat& picture);
+
+// RGB555 back to 8-bit BGR for viewing: c5 << 3 | c5 >> 2 (full range).
+cv::Mat to_bgr(const harris::image555& frame);
+
+// Reads any picture OpenCV reads, as 8-bit BGR; throws image_error naming the path.
+cv::Mat load_picture(const std::string& path);
+
+// Resizes to w x h with INTER_AREA when the size differs.
+cv::Mat fit_to(const cv::Mat& picture, int w, int h);
+
+}  // namespace imaging

@@ -1,0 +1,39 @@
+// The built-in synthetic scene: deterministic, needs no file, and knows where
+// its corners are. Flat-coloured polygons stand at several depths in front of a
+// smooth background (a gradient too gentle to make corners of its own); seen by
+// the right camera each object is shifted left by its disparity.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace imaging {
+
+struct scene_corner {
+    int row, col;
+    int object;  // index of the object it belongs to
+};
+
+struct scene_view {
+    cv::Mat bgr;                        // 8-bit BGR picture
+    std::vector<scene_corner> corners;  // the true corners visible in this view
+};
+
+struct stereo_scene {
+    scene_view left, right;
+    std::vector<int> disparity;  // per object, in pixels (left col - right col)
+};
+
+// A single view (the left camera's) of the scene at the given size.
+scene_view make_scene(int width = 640, int height = 480);
+
+// Both views; objects nearer the cameras have larger disparities.
+stereo_scene make_stereo_scene(int width = 640, int height = 480);
+
+// A chessboard of `squares` x `squares` cells of `cell` pixels, offset by `margin`
+// from the top-left of a width x height grey picture; its inner corners are the
+// points where four cells meet (row, col of the first pixel below-right of the point).
+scene_view make_checkerboard(int width, int height, int cell, int margin);
+
+}  // namespace imaging

@@ -1,0 +1,56 @@
+#include "imaging/rgb555.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <fstream>
+
+namespace imaging {
+
+harris::image555 to_rgb555(const cv::Mat& picture) {
+    if (picture.empty()) throw image_error("empty picture");
+    if (picture.depth() != CV_8U) throw image_error("picture is not 8 bits per channel");
+    cv::Mat bgr;
+    switch (picture.channels()) {
+    case 1: cv::cvtColor(picture, bgr, cv::COLOR_GRAY2BGR); break;
+    case 3: bgr = picture; break;
+    case 4: cv::cvtColor(picture, bgr, cv::COLOR_BGRA2BGR); break;
+    default: throw image_error("picture has " + std::to_string(picture.channels()) + " channels");
+    }
+    harris::image555 out(bgr.cols, bgr.rows);
+    for (int r = 0; r < bgr.rows; ++r) {
+        const cv::Vec3b* src = bgr.ptr<cv::Vec3b>(r);
+        harris::rgb555* dst = &out.pixels[std::size_t(r) * bgr.cols];
+        for (int c = 0; c < bgr.cols; ++c) dst[c] = harris::pack_rgb555(src[c][2] >> 3, src[c][1] >> 3, src[c][0] >> 3);
+    }
+    return out;
+}
+
+cv::Mat to_bgr(const harris::image555& frame) {
+    cv::Mat out(int(frame.height), int(frame.width), CV_8UC3);
+    auto expand = [](unsigned c5) { return static_cast<uchar>((c5 << 3) | (c5 >> 2)); };
+    for (int r = 0; r < out.rows; ++r) {
+        cv::Vec3b* dst = out.ptr<cv::Vec3b>(r);
+        for (int c = 0; c < out.cols; ++c) {
+            const harris::rgb555 p = frame.at(r, c);
+            dst[c] = cv::Vec3b(expand(harris::blue5(p)), expand(harris::green5(p)), expand(harris::red5(p)));
+        }
+    }
+    return out;
+}
+
+cv::Mat load_picture(const std::string& path) {
+    if (!std::ifstream(path).good()) throw image_error(path + ": no such file or not readable");
+    cv::Mat m = cv::imread(path, cv::IMREAD_COLOR);
+    if (m.empty()) throw image_error(path + ": not a picture OpenCV can read");
+    return m;
+}
+
+cv::Mat fit_to(const cv::Mat& picture, int w, int h) {
+    if (picture.cols == w && picture.rows == h) return picture;
+    cv::Mat out;
+    cv::resize(picture, out, cv::Size(w, h), 0, 0, cv::INTER_AREA);
+    return out;
+}
+
+}  // namespace imaging

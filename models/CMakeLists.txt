@@ -1,0 +1,2 @@
+# One folder per device model of the ML501 board.
+add_subdirectory(common)
