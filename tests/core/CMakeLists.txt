@@ -1,1 +1,8 @@
-hvp_add_gtest(core_tests core SOURCES placeholder.cpp LIBS harris_core hvp_imaging)
+hvp_add_gtest(core_tests core
+  SOURCES reference.cpp equivalence_test.cpp behaviour_test.cpp scene_test.cpp
+  LIBS harris_core hvp_imaging)
+hvp_add_gtest(harris_ref_tests core
+  SOURCES harris_ref_test.cpp
+  LIBS harris_core hvp_imaging)
+target_compile_definitions(harris_ref_tests PRIVATE HARRIS_REF="$<TARGET_FILE:harris-ref>")
+add_dependencies(harris_ref_tests harris-ref)

@@ -1,0 +1,108 @@
+// The streaming library against the plain reference, bit for bit: every SOGP,
+// every CM and every corner, on seeded random frames of many sizes.
+#include "test_images.h"
+
+#include <gtest/gtest.h>
+
+using namespace core_test;
+
+namespace {
+
+void expect_bit_exact(const harris::image555& img, const harris::params& p) {
+    const auto lib = harris::detect_corners(img, p, true);
+    const ref::frame f = to_ref(img);
+    const ref::planes want = ref::compute(f, to_ref(p));
+    const auto want_corners = ref::nms(want.cm, f.w, f.h, p.nms_window);
+
+    ASSERT_EQ(lib.sogp_plane.size(), img.pixels.size());
+    std::size_t mismatches = 0;
+    for (std::size_t i = 0; i < img.pixels.size(); ++i) {
+        const auto& s = lib.sogp_plane[i];
+        if (s.xx != want.xx[i] || s.yy != want.yy[i] || s.xy != want.xy[i] || lib.cm_plane[i] != want.cm[i]) {
+            if (++mismatches <= 5)
+                ADD_FAILURE() << "pixel (" << i / img.width << "," << i % img.width << "): lib SOGP " << s.xx << "/"
+                              << s.yy << "/" << s.xy << " CM " << lib.cm_plane[i] << ", reference " << want.xx[i]
+                              << "/" << want.yy[i] << "/" << want.xy[i] << " CM " << want.cm[i];
+        }
+    }
+    EXPECT_EQ(mismatches, 0u) << img.width << "x" << img.height;
+
+    ASSERT_EQ(lib.found, want_corners.size());
+    const std::size_t stored = std::min<std::size_t>(want_corners.size(), p.corner_capacity);
+    ASSERT_EQ(lib.corners.size(), stored);
+    EXPECT_EQ(lib.dropped, want_corners.size() - stored);
+    for (std::size_t i = 0; i < stored; ++i) {
+        EXPECT_EQ(lib.corners[i].row, want_corners[i].row) << i;
+        EXPECT_EQ(lib.corners[i].col, want_corners[i].col) << i;
+        EXPECT_EQ(int64_t(lib.corners[i].cm), want_corners[i].cm) << i;
+    }
+    EXPECT_EQ(lib.overflow.total(), 0u);
+}
+
+struct size_case {
+    std::size_t w, h;
+    friend void PrintTo(const size_case& s, std::ostream* os) { *os << s.w << "x" << s.h; }
+};
+
+class equivalence : public ::testing::TestWithParam<size_case> {};
+
+TEST_P(equivalence, random_noise_matches_reference) {
+    const auto s = GetParam();
+    for (uint32_t seed = 1; seed <= 3; ++seed) expect_bit_exact(random_image(s.w, s.h, seed * 7919 + s.w), {});
+}
+
+TEST_P(equivalence, random_blocks_match_reference) {
+    const auto s = GetParam();
+    for (uint32_t seed = 1; seed <= 3; ++seed) expect_bit_exact(random_blocks(s.w, s.h, seed, 3 + seed * 2), {});
+}
+
+// 5x5 is the smallest frame with one full SOGP and CM window, 7x7 the smallest
+// with an NMS window; odd and lopsided sizes catch ring-buffer index slips.
+INSTANTIATE_TEST_SUITE_P(sizes, equivalence,
+                         ::testing::Values(size_case{5, 5}, size_case{7, 7}, size_case{8, 9}, size_case{13, 11},
+                                           size_case{31, 17}, size_case{6, 40}, size_case{64, 48},
+                                           size_case{101, 77}, size_case{160, 120}),
+                         [](const auto& info) {
+                             return std::to_string(info.param.w) + "x" + std::to_string(info.param.h);
+                         });
+
+TEST(equivalence, full_vga_frame_matches_reference) {
+    expect_bit_exact(random_blocks(640, 480, 42, 11), {});
+}
+
+TEST(equivalence, other_thresholds_and_shifts_match_reference) {
+    harris::params p;
+    p.threshold = 0;
+    expect_bit_exact(random_blocks(50, 40, 5, 5), p);
+    p.threshold = 100000;
+    expect_bit_exact(random_blocks(50, 40, 6, 5), p);
+    p = {};
+    p.k_shift = 3;
+    p.nms_window = 5;
+    expect_bit_exact(random_image(45, 33, 9), p);
+    p.nms_window = 9;
+    p.window_shift = 7;
+    expect_bit_exact(random_blocks(45, 33, 10, 4), p);
+}
+
+TEST(equivalence, stages_reused_for_a_second_frame_give_the_same_rows) {
+    const auto img = random_blocks(40, 30, 77, 6);
+    harris::params p;
+    harris::sogp_stage s(40, p);
+    std::vector<harris::sogp> first, second;
+    auto run = [&](std::vector<harris::sogp>& into) {
+        int expected_row = 0;
+        auto sink = [&](int row, const harris::sogp* v) {
+            EXPECT_EQ(row, expected_row++);
+            into.insert(into.end(), v, v + 40);
+        };
+        for (std::size_t r = 0; r < 30; ++r) s.push_row(&img.pixels[r * 40], 40, sink);
+        s.end_frame(sink);
+        EXPECT_EQ(expected_row, 30);
+    };
+    run(first);
+    run(second);
+    EXPECT_EQ(first, second);
+}
+
+}  // namespace
