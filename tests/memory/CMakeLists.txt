@@ -1,0 +1,1 @@
+hvp_add_gtest(block_ram_tests memory SYSTEMC SOURCES block_ram_test.cpp LIBS hvp_bram)
