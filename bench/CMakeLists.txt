@@ -1,1 +1,3 @@
-# benchmarks
+# Google Benchmark programs; each prints its figures and, where it has one, its target.
+add_executable(bench_core bench_core.cpp)
+target_link_libraries(bench_core PRIVATE harris_core hvp_imaging benchmark::benchmark)

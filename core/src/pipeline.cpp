@@ -19,20 +19,126 @@
 namespace harris {
 namespace {
 
+// The hot loops are compiled twice, for AVX2 and for any x86-64, and the loader
+// picks the version the processor runs (GCC function multi-versioning), so one
+// binary is both portable and fast.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#define HVP_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define HVP_VECTOR_CLONES
+#endif
+
 void check_row_length(const char* stage, std::size_t n, std::size_t width) {
     if (n != width)
         throw harris_error(std::string(stage) + ": row of " + std::to_string(n) + " values, the frame is " +
                            std::to_string(width) + " wide");
 }
 
-// Counts the values of v[lo, hi) that do not fit rule w.
-template <class T>
-uint64_t count_misfits(const T* v, std::size_t lo, std::size_t hi, width_rule w) {
-    const int64_t max = w.is_signed ? (int64_t{1} << (w.bits - 1)) - 1 : (int64_t{1} << w.bits) - 1;
-    const int64_t min = w.is_signed ? -max - 1 : 0;
-    uint64_t n = 0;
-    for (std::size_t x = lo; x < hi; ++x) n += (int64_t(v[x]) < min) | (int64_t(v[x]) > max);
-    return n;
+constexpr int32_t rule_min(width_rule w) { return w.is_signed ? int32_t(-(int64_t{1} << (w.bits - 1))) : 0; }
+constexpr int32_t rule_max(width_rule w) {
+    return w.is_signed ? int32_t((int64_t{1} << (w.bits - 1)) - 1) : int32_t((int64_t{1} << w.bits) - 1);
+}
+
+// Unpacks one RGB555 row into its channels and the horizontal weightings
+// (2,6,8,6,2) and (1,2,3,2,1) of each, which Hy combines across rows.
+HVP_VECTOR_CLONES
+void unpack_row(const rgb555* __restrict px, std::size_t w, int32_t* __restrict const* ch, int32_t* __restrict const* h1,
+                int32_t* __restrict const* h2) {
+    for (int c = 0; c < 3; ++c) {
+        int32_t* __restrict p = ch[c];
+        const int shift = 10 - 5 * c;
+        for (std::size_t x = 0; x < w; ++x) p[x] = (px[x] >> shift) & 31;
+    }
+    if (w < 5) return;
+    for (int c = 0; c < 3; ++c) {
+        const int32_t* __restrict p = ch[c];
+        int32_t* __restrict a = h1[c];
+        int32_t* __restrict b = h2[c];
+        for (std::size_t x = 2; x + 2 < w; ++x) {
+            a[x] = 2 * (p[x - 2] + p[x + 2]) + 6 * (p[x - 1] + p[x + 1]) + 8 * p[x];
+            b[x] = (p[x - 2] + p[x + 2]) + 2 * (p[x - 1] + p[x + 1]) + 3 * p[x];
+        }
+    }
+}
+
+// One channel's gradients at the centre row, added into the three products.
+// Returns how many gradients do not fit the hardware's 7 signed bits.
+HVP_VECTOR_CLONES
+uint32_t add_gradient_products(const int32_t* const* rows, const int32_t* __restrict h1u, const int32_t* __restrict h1d,
+                               const int32_t* __restrict h2u, const int32_t* __restrict h2d, int32_t* __restrict v1,
+                               int32_t* __restrict v2, std::size_t w, int gs, int32_t* __restrict xx,
+                               int32_t* __restrict yy, int32_t* __restrict xy) {
+    const int32_t *__restrict a = rows[0], *__restrict b = rows[1], *__restrict m = rows[2], *__restrict d = rows[3],
+                  *__restrict e = rows[4];
+    for (std::size_t x = 0; x < w; ++x) {
+        v1[x] = 2 * (a[x] + e[x]) + 6 * (b[x] + d[x]) + 8 * m[x];
+        v2[x] = (a[x] + e[x]) + 2 * (b[x] + d[x]) + 3 * m[x];
+    }
+    constexpr int32_t lo = rule_min(width_of(value_kind::gradient)), hi = rule_max(width_of(value_kind::gradient));
+    uint32_t bad = 0;
+    for (std::size_t x = 2; x + 2 < w; ++x) {
+        const int32_t gx = (v1[x + 1] - v1[x - 1] + v2[x + 2] - v2[x - 2]) >> gs;
+        const int32_t gy = (h1d[x] - h1u[x] + h2d[x] - h2u[x]) >> gs;
+        bad += (gx < lo) + (gx > hi) + (gy < lo) + (gy > hi);
+        xx[x] += gx * gx;
+        yy[x] += gy * gy;
+        xy[x] += gx * gy;
+    }
+    return bad;
+}
+
+// The W window over five rows of one SOGP plane, shifted: A, B or C of a row.
+// Also returns the largest magnitude seen, which decides the CM arithmetic's width.
+HVP_VECTOR_CLONES
+void window_sum(const int32_t* const* rows, int32_t* __restrict c0, int32_t* __restrict c1, int32_t* __restrict c2,
+                int32_t* __restrict out, std::size_t w, int ws, int32_t lo, int32_t hi, uint32_t& bad, int32_t& maxabs) {
+    const int32_t *__restrict a = rows[0], *__restrict b = rows[1], *__restrict m = rows[2], *__restrict d = rows[3],
+                  *__restrict e = rows[4];
+    for (std::size_t x = 0; x < w; ++x) {
+        const int32_t o = a[x] + e[x], i = b[x] + d[x];
+        c0[x] = 3 * o + 8 * i + 12 * m[x];
+        c1[x] = 2 * o + 6 * i + 8 * m[x];
+        c2[x] = o + 2 * i + 3 * m[x];
+    }
+    uint32_t n = 0;
+    int32_t big = 0;
+    for (std::size_t x = 2; x + 2 < w; ++x) {
+        const int32_t v = (c0[x] + c1[x - 1] + c1[x + 1] + c2[x - 2] + c2[x + 2]) >> ws;
+        out[x] = v;
+        n += (v < lo) + (v > hi);
+        const int32_t mag = v < 0 ? -v : v;
+        big = mag > big ? mag : big;
+    }
+    bad += n;
+    maxabs = std::max(maxabs, big);
+}
+
+// CM when |A|, |B|, |C| < 2^14, as always with the paper's settings: every term
+// then fits 32 bits (A*B < 2^28, (A+B)^2 < 2^30), so the loop runs 8 lanes wide.
+HVP_VECTOR_CLONES
+void cm_narrow(const int32_t* __restrict A, const int32_t* __restrict B, const int32_t* __restrict C,
+               uint32_t* __restrict out, std::size_t w, int ks, int32_t threshold) {
+    for (std::size_t x = 2; x + 2 < w; ++x) {
+        const int32_t ab = A[x] + B[x];
+        const int32_t cm = A[x] * B[x] - C[x] * C[x] - ((ab * ab) >> ks);
+        out[x] = (cm > 0 && cm >= threshold) ? uint32_t(cm) : 0u;
+    }
+}
+
+// CM in 64 bits for any other magnitudes; counts CMs past the hardware's 33 bits.
+uint32_t cm_wide(const int32_t* A, const int32_t* B, const int32_t* C, uint32_t* out, std::size_t w, int ks,
+                 int64_t threshold) {
+    const width_rule cw = width_of(value_kind::cm);
+    constexpr int64_t u32max = std::numeric_limits<uint32_t>::max();
+    uint32_t bad = 0;
+    for (std::size_t x = 2; x + 2 < w; ++x) {
+        const int64_t a = A[x], b = B[x], c = C[x], ab = a + b;
+        const int64_t cm = a * b - c * c - ((ab * ab) >> ks);
+        if (!fits(cm, cw)) ++bad;
+        if (cm <= 0 || cm < threshold) continue;
+        out[x] = static_cast<uint32_t>(std::min(cm, u32max));  // only saturates past 33 bits, counted above
+    }
+    return bad;
 }
 
 }  // namespace
@@ -47,85 +153,53 @@ sogp_stage::sogp_stage(std::size_t width, const params& p) : width_(width), p_(p
             slot.h1[c].assign(width, 0);
             slot.h2[c].assign(width, 0);
         }
-    for (auto* v : {&v1_, &v2_, &gx_, &gy_, &xx_, &yy_, &xy_}) v->assign(width, 0);
-    out_.assign(width, sogp{});
+    for (auto* v : {&v1_, &v2_, &xx_, &yy_, &xy_, &zero_}) v->assign(width, 0);
 }
 
 void sogp_stage::push_row(const rgb555* pixels, std::size_t n, const sogp_row_sink& emit) {
     check_row_length("SOGP stage", n, width_);
     row_slot& slot = ring_[rows_in_ % 5];
-    const std::size_t w = width_;
-    for (std::size_t x = 0; x < w; ++x) {
-        slot.ch[0][x] = red5(pixels[x]);
-        slot.ch[1][x] = green5(pixels[x]);
-        slot.ch[2][x] = blue5(pixels[x]);
-    }
-    if (w >= 5) {
-        for (int c = 0; c < 3; ++c) {
-            const int32_t* p = slot.ch[c].data();
-            int32_t* h1 = slot.h1[c].data();
-            int32_t* h2 = slot.h2[c].data();
-            for (std::size_t x = 2; x + 2 < w; ++x) {
-                h1[x] = 2 * p[x - 2] + 6 * p[x - 1] + 8 * p[x] + 6 * p[x + 1] + 2 * p[x + 2];
-                h2[x] = p[x - 2] + 2 * p[x - 1] + 3 * p[x] + 2 * p[x + 1] + p[x + 2];
-            }
-        }
-    }
+    int32_t* ch[3] = {slot.ch[0].data(), slot.ch[1].data(), slot.ch[2].data()};
+    int32_t* h1[3] = {slot.h1[0].data(), slot.h1[1].data(), slot.h1[2].data()};
+    int32_t* h2[3] = {slot.h2[0].data(), slot.h2[1].data(), slot.h2[2].data()};
+    unpack_row(pixels, width_, ch, h1, h2);
     ++rows_in_;
-    std::fill(out_.begin(), out_.end(), sogp{});
-    while (rows_out_ < 2 && rows_out_ < rows_in_) emit(rows_out_++, out_.data());
+    const sogp_row zeros{zero_.data(), zero_.data(), zero_.data()};
+    while (rows_out_ < 2 && rows_out_ < rows_in_) emit(rows_out_++, zeros);
     if (rows_in_ >= 5) compute_row(emit);
 }
 
 void sogp_stage::compute_row(const sogp_row_sink& emit) {
     const int r = rows_in_ - 3;  // centre of the five rows held
     const std::size_t w = width_;
-    std::fill(out_.begin(), out_.end(), sogp{});
+    std::fill(xx_.begin(), xx_.end(), 0);
+    std::fill(yy_.begin(), yy_.end(), 0);
+    std::fill(xy_.begin(), xy_.end(), 0);
     if (w >= 5) {
         const row_slot* s[5];
         for (int k = 0; k < 5; ++k) s[k] = &ring_[(r - 2 + k) % 5];
-        const int gs = p_.gradient_shift;
-        const width_rule gw = width_of(value_kind::gradient);
-        std::vector<int32_t>& v1 = v1_;
-        std::vector<int32_t>& v2 = v2_;
-        // Accumulate the three products channel by channel.
-        std::vector<int32_t>&gx = gx_, &gy = gy_, &xx = xx_, &yy = yy_, &xy = xy_;
-        std::fill(xx.begin(), xx.end(), 0);
-        std::fill(yy.begin(), yy.end(), 0);
-        std::fill(xy.begin(), xy.end(), 0);
+        uint64_t bad = 0;
         for (int c = 0; c < 3; ++c) {
-            const int32_t *a = s[0]->ch[c].data(), *b = s[1]->ch[c].data(), *m = s[2]->ch[c].data(),
-                          *d = s[3]->ch[c].data(), *e = s[4]->ch[c].data();
-            for (std::size_t x = 0; x < w; ++x) {
-                v1[x] = 2 * a[x] + 6 * b[x] + 8 * m[x] + 6 * d[x] + 2 * e[x];
-                v2[x] = a[x] + 2 * b[x] + 3 * m[x] + 2 * d[x] + e[x];
-            }
-            const int32_t *h1u = s[1]->h1[c].data(), *h1d = s[3]->h1[c].data();
-            const int32_t *h2u = s[0]->h2[c].data(), *h2d = s[4]->h2[c].data();
-            for (std::size_t x = 2; x + 2 < w; ++x) {
-                gx[x] = (v1[x + 1] - v1[x - 1] + v2[x + 2] - v2[x - 2]) >> gs;
-                gy[x] = (h1d[x] - h1u[x] + h2d[x] - h2u[x]) >> gs;
-            }
-            overflow_[value_kind::gradient] += count_misfits(gx.data(), 2, w - 2, gw);
-            overflow_[value_kind::gradient] += count_misfits(gy.data(), 2, w - 2, gw);
-            for (std::size_t x = 2; x + 2 < w; ++x) {
-                xx[x] += gx[x] * gx[x];
-                yy[x] += gy[x] * gy[x];
-                xy[x] += gx[x] * gy[x];
-            }
+            const int32_t* rows[5];
+            for (int k = 0; k < 5; ++k) rows[k] = s[k]->ch[c].data();
+            bad += add_gradient_products(rows, s[1]->h1[c].data(), s[3]->h1[c].data(), s[0]->h2[c].data(),
+                                         s[4]->h2[c].data(), v1_.data(), v2_.data(), w, p_.gradient_shift, xx_.data(),
+                                         yy_.data(), xy_.data());
         }
+        overflow_[value_kind::gradient] += bad;
         const width_rule sw = width_of(value_kind::sogp);
-        overflow_[value_kind::sogp] +=
-            count_misfits(xx.data(), 2, w - 2, sw) + count_misfits(yy.data(), 2, w - 2, sw) +
-            count_misfits(xy.data(), 2, w - 2, sw);
-        for (std::size_t x = 2; x + 2 < w; ++x) out_[x] = sogp{xx[x], yy[x], xy[x]};
+        const int32_t lo = rule_min(sw), hi = rule_max(sw);
+        uint32_t sbad = 0;  // xx and yy are sums of squares: only their top can overflow
+        const int32_t *xx = xx_.data(), *yy = yy_.data(), *xy = xy_.data();
+        for (std::size_t x = 2; x + 2 < w; ++x) sbad += (xx[x] > hi) + (yy[x] > hi) + (xy[x] < lo) + (xy[x] > hi);
+        overflow_[value_kind::sogp] += sbad;
     }
-    emit(rows_out_++, out_.data());
+    emit(rows_out_++, sogp_row{xx_.data(), yy_.data(), xy_.data()});
 }
 
 void sogp_stage::end_frame(const sogp_row_sink& emit) {
-    std::fill(out_.begin(), out_.end(), sogp{});
-    while (rows_out_ < rows_in_) emit(rows_out_++, out_.data());
+    const sogp_row zeros{zero_.data(), zero_.data(), zero_.data()};
+    while (rows_out_ < rows_in_) emit(rows_out_++, zeros);
     rows_in_ = rows_out_ = 0;
 }
 
@@ -142,17 +216,17 @@ cm_stage::cm_stage(std::size_t width, const params& p) : width_(width), p_(p) {
     out_.assign(width, 0);
 }
 
-void cm_stage::push_row(const sogp* values, std::size_t n, const cm_row_sink& emit) {
+void cm_stage::push_row(const sogp_row& values, std::size_t n, const cm_row_sink& emit) {
     check_row_length("CM stage", n, width_);
     auto& slot = ring_[rows_in_ % 5];
-    for (std::size_t x = 0; x < width_; ++x) {
-        slot[0][x] = values[x].xx;
-        slot[1][x] = values[x].yy;
-        slot[2][x] = values[x].xy;
-    }
+    std::copy(values.xx, values.xx + n, slot[0].begin());
+    std::copy(values.yy, values.yy + n, slot[1].begin());
+    std::copy(values.xy, values.xy + n, slot[2].begin());
     ++rows_in_;
-    std::fill(out_.begin(), out_.end(), 0u);
-    while (rows_out_ < 2 && rows_out_ < rows_in_) emit(rows_out_++, out_.data());
+    if (rows_out_ < 2) {
+        std::fill(out_.begin(), out_.end(), 0u);
+        while (rows_out_ < 2 && rows_out_ < rows_in_) emit(rows_out_++, out_.data());
+    }
     if (rows_in_ >= 5) compute_row(emit);
 }
 
@@ -161,34 +235,23 @@ void cm_stage::compute_row(const cm_row_sink& emit) {
     const std::size_t w = width_;
     std::fill(out_.begin(), out_.end(), 0u);
     if (w >= 5) {
-        const int ws = p_.window_shift;
+        uint32_t bad_ab = 0, bad_c = 0;
+        int32_t maxabs = 0;
         for (int plane = 0; plane < 3; ++plane) {
-            const int32_t* row[5];
-            for (int k = 0; k < 5; ++k) row[k] = ring_[(r - 2 + k) % 5][plane].data();
-            const int32_t *a = row[0], *b = row[1], *m = row[2], *d = row[3], *e = row[4];
-            for (std::size_t x = 0; x < w; ++x) {
-                c0_[x] = 3 * (a[x] + e[x]) + 8 * (b[x] + d[x]) + 12 * m[x];
-                c1_[x] = 2 * (a[x] + e[x]) + 6 * (b[x] + d[x]) + 8 * m[x];
-                c2_[x] = (a[x] + e[x]) + 2 * (b[x] + d[x]) + 3 * m[x];
-            }
-            int64_t* s = sum_[plane].data();
-            for (std::size_t x = 2; x + 2 < w; ++x)
-                s[x] = int64_t(c0_[x] + c1_[x - 1] + c1_[x + 1] + c2_[x - 2] + c2_[x + 2]) >> ws;
+            const int32_t* rows[5];
+            for (int k = 0; k < 5; ++k) rows[k] = ring_[(r - 2 + k) % 5][plane].data();
+            const width_rule rule = width_of(plane < 2 ? value_kind::window_ab : value_kind::window_c);
+            window_sum(rows, c0_.data(), c1_.data(), c2_.data(), sum_[plane].data(), w, p_.window_shift,
+                       rule_min(rule), rule_max(rule), plane < 2 ? bad_ab : bad_c, maxabs);
         }
-        const int64_t *A = sum_[0].data(), *B = sum_[1].data(), *C = sum_[2].data();
-        overflow_[value_kind::window_ab] += count_misfits(A, 2, w - 2, width_of(value_kind::window_ab)) +
-                                             count_misfits(B, 2, w - 2, width_of(value_kind::window_ab));
-        overflow_[value_kind::window_c] += count_misfits(C, 2, w - 2, width_of(value_kind::window_c));
-        const width_rule cw = width_of(value_kind::cm);
-        const int ks = p_.k_shift;
-        const int64_t threshold = p_.threshold;
-        constexpr int64_t u32max = std::numeric_limits<uint32_t>::max();
-        for (std::size_t x = 2; x + 2 < w; ++x) {
-            const int64_t ab = A[x] + B[x];
-            const int64_t cm = A[x] * B[x] - C[x] * C[x] - ((ab * ab) >> ks);
-            if (!fits(cm, cw)) ++overflow_[value_kind::cm];
-            if (cm <= 0 || cm < threshold) continue;
-            out_[x] = static_cast<uint32_t>(std::min(cm, u32max));  // only reachable past 33 bits, counted above
+        overflow_[value_kind::window_ab] += bad_ab;
+        overflow_[value_kind::window_c] += bad_c;
+        const int32_t *A = sum_[0].data(), *B = sum_[1].data(), *C = sum_[2].data();
+        if (maxabs < (1 << 14)) {
+            const int32_t thr = int32_t(std::min<int64_t>(p_.threshold, std::numeric_limits<int32_t>::max()));
+            cm_narrow(A, B, C, out_.data(), w, p_.k_shift, thr);
+        } else {
+            overflow_[value_kind::cm] += cm_wide(A, B, C, out_.data(), w, p_.k_shift, p_.threshold);
         }
     }
     emit(rows_out_++, out_.data());
@@ -264,8 +327,9 @@ frame_result detect_corners(const image555& img, const params& p, bool keep_plan
         if (keep_planes) std::copy(v, v + w, out.cm_plane.begin() + std::size_t(row) * w);
         s3.push_row(v, w, on_corner);
     };
-    const sogp_row_sink on_sogp = [&](int row, const sogp* v) {
-        if (keep_planes) std::copy(v, v + w, out.sogp_plane.begin() + std::size_t(row) * w);
+    const sogp_row_sink on_sogp = [&](int row, const sogp_row& v) {
+        if (keep_planes)
+            for (std::size_t x = 0; x < w; ++x) out.sogp_plane[std::size_t(row) * w + x] = v.at(x);
         s2.push_row(v, w, on_cm);
     };
     for (std::size_t r = 0; r < img.height; ++r) s1.push_row(&img.pixels[r * w], w, on_sogp);

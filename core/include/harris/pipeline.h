@@ -32,8 +32,17 @@ struct corner {
     friend bool operator==(const corner& a, const corner& b) { return a.row == b.row && a.col == b.col && a.cm == b.cm; }
 };
 
-// Called once per output row: (row index, pointer to `width` values).
-using sogp_row_sink = std::function<void(int row, const sogp* values)>;
+// One row of SOGPs as three planes of `width` values (the layout the CM stage and
+// the hardware's wide feeding BRs consume without reshuffling).
+struct sogp_row {
+    const int32_t* xx;
+    const int32_t* yy;
+    const int32_t* xy;
+    sogp at(std::size_t x) const { return sogp{xx[x], yy[x], xy[x]}; }
+};
+
+// Called once per output row: (row index, the row's `width` values).
+using sogp_row_sink = std::function<void(int row, const sogp_row& values)>;
 using cm_row_sink = std::function<void(int row, const uint32_t* values)>;
 using corner_sink = std::function<void(const corner&)>;
 
@@ -59,15 +68,15 @@ private:
         std::vector<int32_t> ch[3], h1[3], h2[3];
     };
     row_slot ring_[5];
-    std::vector<int32_t> v1_, v2_, gx_, gy_, xx_, yy_, xy_;
-    std::vector<sogp> out_;
+    std::vector<int32_t> v1_, v2_, xx_, yy_, xy_;
+    std::vector<int32_t> zero_;
     overflow_counts overflow_;
 };
 
 class cm_stage {
 public:
     cm_stage(std::size_t width, const params& p);
-    void push_row(const sogp* values, std::size_t n, const cm_row_sink& emit);
+    void push_row(const sogp_row& values, std::size_t n, const cm_row_sink& emit);
     void end_frame(const cm_row_sink& emit);
     std::size_t width() const { return width_; }
     const overflow_counts& overflow() const { return overflow_; }
@@ -80,7 +89,7 @@ private:
     int rows_in_ = 0, rows_out_ = 0;
     std::vector<int32_t> ring_[5][3];  // [slot][xx, yy, xy]
     std::vector<int32_t> c0_, c1_, c2_;
-    std::vector<int64_t> sum_[3];
+    std::vector<int32_t> sum_[3];  // A, B, C of the row
     std::vector<uint32_t> out_;
     overflow_counts overflow_;
 };
