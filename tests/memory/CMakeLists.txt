@@ -1,1 +1,2 @@
 hvp_add_gtest(block_ram_tests memory SYSTEMC SOURCES block_ram_test.cpp LIBS hvp_bram)
+hvp_add_gtest(ddr2_tests memory SYSTEMC SOURCES ddr2_test.cpp LIBS hvp_memory)

@@ -1,0 +1,122 @@
+#include "ddr2.h"
+
+#include "memory_access.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace hvp {
+namespace {
+constexpr const char* msg_type = "hvp/ddr2";
+
+uint64_t clock_ps(const sc_core::sc_time& t) {
+    return static_cast<uint64_t>(t.to_seconds() * 1e12 + 0.5);
+}
+}  // namespace
+
+uint8_t* ddr2_store::page_for_write(uint64_t addr) {
+    auto& p = pages_[addr / page_bytes];
+    if (!p) {
+        p.reset(new uint8_t[page_bytes]());
+        ++allocated_;
+    }
+    return p.get();
+}
+
+void ddr2_store::read(uint64_t addr, void* dst, uint64_t len) const {
+    auto* out = static_cast<uint8_t*>(dst);
+    while (len) {
+        const uint64_t off = addr % page_bytes, n = std::min(len, page_bytes - off);
+        const uint8_t* p = page(addr);
+        if (p) std::memcpy(out, p + off, n);
+        else std::memset(out, 0, n);
+        out += n, addr += n, len -= n;
+    }
+}
+
+void ddr2_store::write(uint64_t addr, const void* src, uint64_t len) {
+    auto* in = static_cast<const uint8_t*>(src);
+    while (len) {
+        const uint64_t off = addr % page_bytes, n = std::min(len, page_bytes - off);
+        std::memcpy(page_for_write(addr) + off, in, n);
+        in += n, addr += n, len -= n;
+    }
+}
+
+void ddr2_store::copy(tlm::tlm_generic_payload& tx, uint64_t addr) {
+    uint64_t len = tx.get_data_length(), done = 0;
+    while (done < len) {
+        const uint64_t off = addr % page_bytes, n = std::min(len - done, page_bytes - off);
+        if (tx.is_read()) copy_read_data(tx, page(addr) ? page(addr) + off : nullptr, done, n);
+        else copy_write_data(tx, page_for_write(addr) + off, done, n);
+        done += n, addr += n;
+    }
+    tx.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+void grant_ddr2_page(ddr2_store& store, uint64_t addr, const ddr2_clocks& c,
+                     const sc_core::sc_time& clock, tlm::tlm_dmi& dmi) {
+    const uint64_t start = addr / ddr2_store::page_bytes * ddr2_store::page_bytes;
+    dmi.set_dmi_ptr(store.page_for_write(start));
+    dmi.set_start_address(start);
+    dmi.set_end_address(start + ddr2_store::page_bytes - 1);
+    dmi.allow_read_write();
+    dmi.set_read_latency(clock * double(c.cl + c.burst_clocks()));
+    dmi.set_write_latency(clock * double(c.wl + c.burst_clocks()));
+}
+
+ddr2::ddr2(sc_core::sc_module_name name, const ddr2_config& cfg)
+    : sc_core::sc_module(name), socket("socket"),
+      grade_(cfg.grade ? cfg.grade : &default_ddr2_grade()),
+      clock_(cfg.clock != sc_core::SC_ZERO_TIME ? cfg.clock : sc_core::sc_time(grade_->tck_ns, sc_core::SC_NS)),
+      engine_(ddr2_clocks::derive(*grade_, clock_ps(clock_), cfg.burst_length), cfg.policy) {
+    if (cfg.burst_length != 4 && cfg.burst_length != 8)
+        SC_REPORT_ERROR(msg_type, (std::string(this->name()) + ": burst length must be 4 or 8").c_str());
+    if (clock_ps(clock_) < static_cast<uint64_t>(grade_->tck_ns * 1000.0 + 0.5))
+        SC_REPORT_WARNING(msg_type, (std::string(this->name()) + ": clock faster than the grade allows").c_str());
+    socket.register_b_transport(this, &ddr2::b_transport);
+    socket.register_transport_dbg(this, &ddr2::transport_dbg);
+    socket.register_get_direct_mem_ptr(this, &ddr2::get_direct_mem_ptr);
+}
+
+void ddr2::configure(sc_core::sc_time clock, unsigned burst_length, const ddr2_policy& policy,
+                     sc_core::sc_time origin) {
+    clock_ = clock;
+    engine_ = ddr2_engine(ddr2_clocks::derive(*grade_, clock_ps(clock), burst_length), policy,
+                          clock_at_or_after(origin));
+    if (clock_ps(clock_) < static_cast<uint64_t>(grade_->tck_ns * 1000.0 + 0.5))
+        SC_REPORT_WARNING(msg_type, (std::string(name()) + ": clock faster than the grade allows").c_str());
+}
+
+uint64_t ddr2::clock_at_or_after(const sc_core::sc_time& t) const {
+    const uint64_t v = t.value(), tck = clock_.value();
+    return (v + tck - 1) / tck;
+}
+
+sc_core::sc_time ddr2::time_of(uint64_t clock) const {
+    return sc_core::sc_time::from_value(clock * clock_.value());
+}
+
+void ddr2::b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& delay) {
+    if (!check_memory_access(tx, store_.size(), msg_type, name(), false)) return;
+    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    const auto r = engine_.transfer(tx.is_write(), tx.get_address(), tx.get_data_length(),
+                                    clock_at_or_after(now + delay));
+    store_.copy(tx, tx.get_address());
+    delay = time_of(r.done) - now;
+    tx.set_dmi_allowed(true);
+}
+
+unsigned int ddr2::transport_dbg(tlm::tlm_generic_payload& tx) {
+    if (!check_memory_access(tx, store_.size(), msg_type, name(), true)) return 0;
+    store_.copy(tx, tx.get_address());
+    return tx.get_data_length();
+}
+
+bool ddr2::get_direct_mem_ptr(tlm::tlm_generic_payload& tx, tlm::tlm_dmi& dmi) {
+    if (tx.get_address() >= store_.size()) return false;
+    grant_ddr2_page(store_, tx.get_address(), engine_.clocks(), clock_, dmi);
+    return true;
+}
+
+}  // namespace hvp

@@ -1,0 +1,190 @@
+#include "ddr2_engine.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace hvp {
+
+void ddr2_stats::for_each(const std::function<void(const char*, double)>& fn) const {
+    fn("reads", double(reads));
+    fn("writes", double(writes));
+    fn("bytes_read", double(bytes_read));
+    fn("bytes_written", double(bytes_written));
+    fn("bursts", double(bursts));
+    fn("row_hits", double(row_hits));
+    fn("row_misses", double(row_misses));
+    fn("row_empty", double(row_empty));
+    fn("activates", double(activates));
+    fn("precharges", double(precharges));
+    fn("refreshes", double(refreshes));
+    fn("busy_clocks", double(busy_clocks));
+    fn("data_clocks", double(clocks.data));
+    fn("row_clocks", double(clocks.row));
+    fn("refresh_clocks", double(clocks.refresh));
+    fn("turnaround_clocks", double(clocks.turnaround));
+    fn("queue_clocks", double(clocks.queue));
+    fn("latency_clocks", double(clocks.latency));
+    fn("efficiency", efficiency());
+}
+
+std::string ddr2_stats::to_json() const {
+    std::ostringstream o;
+    o << "{";
+    bool first = true;
+    for_each([&](const char* k, double v) {
+        o << (first ? "" : ", ") << '"' << k << "\": " << v;
+        first = false;
+    });
+    o << "}";
+    return o.str();
+}
+
+ddr2_engine::ddr2_engine(const ddr2_clocks& clocks, ddr2_policy policy, uint64_t origin)
+    : c_(clocks), policy_(policy), free_at_(origin), busy_until_(origin),
+      next_refresh_(origin + clocks.trefi) {
+    if (policy_.max_open_rows == 0) policy_.max_open_rows = 1;
+}
+
+bool ddr2_engine::row_open(unsigned bank, unsigned* row) const {
+    if (bank >= banks_.size() || !banks_[bank].open) return false;
+    if (row) *row = banks_[bank].row;
+    return true;
+}
+
+uint64_t ddr2_engine::precharge(bank_state& b, uint64_t at) {
+    const uint64_t pre = std::max(at, b.earliest_pre);
+    b.open = false;
+    b.earliest_act = std::max(b.earliest_act, pre + c_.trp);
+    ++stats_.precharges;
+    return pre;
+}
+
+uint64_t ddr2_engine::refresh_until(uint64_t cursor) {
+    if (!policy_.refresh || c_.trefi == 0) return cursor;
+    while (next_refresh_ <= cursor) {
+        // The MIG raises its refresh flag at next_refresh_, finishes the burst in flight,
+        // precharges all banks, waits tRP + 1, issues AUTO REFRESH and waits tRFC.
+        uint64_t pre_all = std::max(next_refresh_, free_at_);
+        for (auto& b : banks_)
+            if (b.open) pre_all = std::max(pre_all, b.earliest_pre);
+        for (auto& b : banks_) b.open = false;
+        ++stats_.precharges;  // one PRECHARGE ALL
+        const uint64_t ref = pre_all + c_.trp + 1;
+        const uint64_t done = ref + c_.trfc;
+        for (auto& b : banks_) b.earliest_act = std::max(b.earliest_act, done);
+        ++stats_.refreshes;
+        free_at_ = std::max(free_at_, done);
+        next_refresh_ += c_.trefi;
+        // A long idle gap: the refreshes that fell wholly inside it change nothing but
+        // the count (banks are already closed), so skip them in one step.
+        if (next_refresh_ + c_.trefi <= cursor && free_at_ <= next_refresh_) {
+            const uint64_t n = (cursor - next_refresh_) / c_.trefi;
+            stats_.refreshes += n;
+            stats_.precharges += n;
+            next_refresh_ += n * c_.trefi;
+            const uint64_t last_done = next_refresh_ - c_.trefi + c_.trp + 1 + c_.trfc;
+            for (auto& b : banks_) b.earliest_act = std::max(b.earliest_act, last_done);
+            free_at_ = std::max(free_at_, last_done);
+        }
+        cursor = std::max(cursor, free_at_);
+    }
+    return cursor;
+}
+
+uint64_t ddr2_engine::activate_time(unsigned bank, uint64_t ready) {
+    bank_state& b = banks_[bank];
+    uint64_t act = std::max(ready, b.earliest_act);
+    if (b.activated) act = std::max(act, b.act + c_.trc);
+    if (act_count_ > 0) act = std::max(act, last_act_ + c_.trrd);
+    if (act_count_ >= 4) act = std::max(act, recent_acts_[act_count_ % 4] + c_.tfaw);
+    recent_acts_[act_count_ % 4] = act;
+    ++act_count_;
+    last_act_ = act;
+    b.open = true;
+    b.activated = true;
+    b.act = act;
+    b.earliest_pre = act + c_.tras;
+    ++stats_.activates;
+    return act;
+}
+
+ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t len, uint64_t arrival) {
+    result r;
+    if (len == 0) return r;
+    const uint64_t bb = burst_bytes();
+    const unsigned half = c_.burst_clocks();
+    uint64_t cursor = std::max(arrival, free_at_);
+    stats_.clocks.queue += cursor - arrival;
+    const uint64_t service_start = cursor;
+
+    for (uint64_t block = addr / bb, last = (addr + len - 1) / bb; block <= last; ++block) {
+        const uint64_t byte = block * bb;
+        const unsigned bank = ddr2_geometry::bank(byte), row = ddr2_geometry::row(byte);
+
+        // Refresh first: the counter may have fallen due while the last burst ran.
+        const uint64_t after_refresh = refresh_until(cursor);
+        stats_.clocks.refresh += after_refresh - cursor;
+        cursor = after_refresh;
+
+        bank_state& b = banks_[bank];
+        uint64_t cas_ready = cursor;
+        if (b.open && b.row == row) {
+            ++stats_.row_hits;
+        } else {
+            uint64_t act_ready = cursor;
+            if (b.open) {
+                ++stats_.row_misses;
+                act_ready = precharge(b, cursor) + c_.trp;
+            } else {
+                ++stats_.row_empty;
+                unsigned open = 0;
+                bank_state* lru = nullptr;
+                for (auto& o : banks_)
+                    if (o.open) {
+                        ++open;
+                        if (!lru || o.last_use < lru->last_use) lru = &o;
+                    }
+                if (open >= policy_.max_open_rows && lru) precharge(*lru, cursor);
+            }
+            b.row = row;
+            cas_ready = activate_time(bank, act_ready) + c_.trcd;
+        }
+        if (cas_ready > cursor) {
+            stats_.clocks.row += cas_ready - cursor;
+            cursor = cas_ready;
+        }
+        if (any_cas_ && last_write_ != write) {
+            const uint64_t ta = last_cas_ + (last_write_ ? c_.wr_to_rd : c_.rd_to_wr);
+            if (ta > cursor) {
+                stats_.clocks.turnaround += ta - cursor;
+                cursor = ta;
+            }
+        }
+        const uint64_t cas = cursor;
+        if (block == addr / bb) r.first_cas = cas;
+        r.last_cas = cas;
+        last_cas_ = cas;
+        any_cas_ = true;
+        last_write_ = write;
+        b.last_use = ++use_counter_;
+        b.earliest_pre = std::max(b.earliest_pre, cas + (write ? c_.wr_to_pre : c_.rd_to_pre));
+        ++stats_.bursts;
+        stats_.clocks.data += half;
+        cursor = cas + half;
+        free_at_ = cursor;
+    }
+    r.done = r.last_cas + (write ? c_.wl : c_.cl) + half;
+    stats_.clocks.latency += r.done - cursor;
+    stats_.busy_clocks += r.done - std::max(service_start, std::min(busy_until_, r.done));
+    busy_until_ = std::max(busy_until_, r.done);
+    if (write) {
+        ++stats_.writes;
+        stats_.bytes_written += len;
+    } else {
+        ++stats_.reads;
+        stats_.bytes_read += len;
+    }
+    return r;
+}
+
+}  // namespace hvp
