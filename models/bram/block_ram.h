@@ -33,8 +33,9 @@ class block_ram : public sc_core::sc_module {
 public:
     enum port_id { port_a_id = 0, port_b_id = 1 };
 
-    tlm_utils::simple_target_socket_tagged<block_ram> port_a;
-    tlm_utils::simple_target_socket_tagged<block_ram> port_b;
+    // Optional: a BR whose owner moves its data directly leaves a port unbound.
+    tlm_utils::simple_target_socket_tagged_optional<block_ram> port_a;
+    tlm_utils::simple_target_socket_tagged_optional<block_ram> port_b;
 
     block_ram(sc_core::sc_module_name name, unsigned width_a_bits, unsigned width_b_bits,
               uint64_t depth_a_words, sc_core::sc_time clock_period);

@@ -1,0 +1,36 @@
+// The timing parameters of the Harris accelerator and where each comes from.
+// docs/timing.md lists them with the figures they produce.
+#pragma once
+
+#include <cstdint>
+
+namespace hvp {
+
+// The paper's "second option" (one set of feeding BRs, the phases one after the
+// other: what the board runs) or its "first option" (separate BRs for each module,
+// all three running at once; about 3x faster and 3x the BRs: the board could not fit it).
+enum class accel_arch { shared, dedicated };
+
+struct accel_timing {
+    // Pipeline stages, one clock each (paper, section IV): SOGP 10 (5 for the
+    // gradients, 5 for products and sums), CM 11 (6 for A, B, C and 5 for CM).
+    unsigned sogp_depth = 10;
+    unsigned cm_depth = 11;
+    // NMS: not given by the paper. Derived here: 1 clock to load the new column into
+    // the 7x7 shift registers, 1 for the 48 parallel comparators, 3 for the AND of
+    // their 48 results in 6-input LUTs (48 -> 8 -> 2 -> 1), 1 to register the
+    // coordinate for its BR: 6.
+    unsigned nms_depth = 6;
+    // The shift registers take one column of the window a clock (paper, section IV).
+    unsigned columns_per_clock = 1;
+    // Output data buffers of 256 bits, written to DDR2 only when full (paper, IV).
+    unsigned data_buffer_bits = 256;
+    // The pipeline empties at the end of each row before the next row enters: the
+    // paper's SOGP time, 3.12 ms an image = 312,000 clocks, decodes as rows x (640 + 10).
+    bool drain_per_row = true;
+    // Widest row the feeding BRs hold (a RAMB36 of 16-bit words holds 2304 pixels;
+    // the DDR2 row layout limits the width to what fits one 8 KB row).
+    unsigned max_width = 704;
+};
+
+}  // namespace hvp

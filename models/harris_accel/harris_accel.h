@@ -1,0 +1,104 @@
+// The pipelined Harris accelerator (SOGP, CM, NMS modules) with its feeding
+// datapath: the part of the paper's controller (CMOD) that reads image rows from
+// DDR2 into the feeding block RAMs, feeds the modules one column a clock, and
+// writes the modules' 256-bit output data buffers back to DDR2.
+//
+// Ports: a register target (`socket`, from register_device), a memory initiator
+// (`mem`, to the bus and the MIG), an interrupt line (`irq`), and the two
+// coordinate BRs (`coord_br(i).port_b` for the bus). Register map:
+// harris_accel_regs.h. DDR2 layout of an image: row_layout.h.
+//
+// The arithmetic is the core library's streaming stages; this model decides when
+// each row moves, and charges each clock to the mechanism that spends it (see
+// phase_stats). Rows move as single transactions; an output row is one paced write
+// (paced_transfer.h) whose bursts become ready as the data buffer fills.
+#pragma once
+
+#include "accel_timing.h"
+#include "block_ram.h"
+#include "harris/pipeline.h"
+#include "harris_accel_regs.h"
+#include "register_device.h"
+#include "row_layout.h"
+
+#include <tlm_utils/simple_initiator_socket.h>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace hvp {
+
+// Where the clocks of one phase on one image went. cycles = initial_fill + pixels
+// + drain + fill_wait + mem_stall + final_writes (every clock is in exactly one bucket).
+struct phase_stats {
+    uint32_t phase = 0, image = 0;
+    uint64_t cycles = 0;        // start to done
+    uint64_t pixels = 0;        // a column entered the pipeline (width per computed row)
+    uint64_t drain = 0;         // the pipeline emptied at the end of a row (depth per row)
+    uint64_t initial_fill = 0;  // waiting for the first window of rows to reach the BRs
+    uint64_t fill_wait = 0;     // a later row's feeding BR was not filled yet
+    uint64_t mem_stall = 0;     // the output data buffer waited for the DDR2 port
+    uint64_t final_writes = 0;  // after the last row: its last buffers and the zero border rows
+    uint64_t rows = 0;          // rows that went through the pipeline
+    uint64_t bytes_read = 0, bytes_written = 0, transactions = 0;
+    uint64_t corners_found = 0, corners_stored = 0, corners_dropped = 0;
+    uint64_t overflow = 0;      // values that did not fit their hardware width
+    // Clocks the pipeline held valid data over clocks active (the paper's Table II).
+    double occupancy() const { return cycles ? double(pixels) / double(cycles) : 0.0; }
+};
+
+class harris_accel : public register_device {
+public:
+    tlm_utils::simple_initiator_socket<harris_accel> mem;
+    sc_core::sc_signal<bool> irq;
+
+    harris_accel(sc_core::sc_module_name name, sc_core::sc_time clock_period, accel_arch arch = accel_arch::shared,
+                 const accel_timing& timing = {});
+
+    block_ram& coord_br(unsigned image) { return *coord_[image & 1]; }
+    accel_arch arch() const { return arch_; }
+    const accel_timing& timing() const { return timing_; }
+    unsigned feeding_br_count() const { return unsigned(feeding_.size()); }
+    unsigned block_ram_count() const;  // RAMB36 primitives: feeding + coordinate BRs
+
+    // Called when a phase finishes (in the model's thread, at the time it finishes).
+    void on_phase_done(std::function<void(const phase_stats&)> fn) { phase_done_ = std::move(fn); }
+    const phase_stats& last_stats() const { return last_; }
+
+    // Valid with PHASE_ALL: the dedicated architecture runs the three modules at once.
+    static constexpr uint32_t PHASE_ALL = 3;
+
+private:
+    struct job {
+        uint32_t phase, image, base, stride, width, height, threshold;
+    };
+    void write_ctrl(uint32_t v);
+    uint32_t check(const job& j) const;
+    void thread();
+    bool run_shared(const job& j, phase_stats& st);
+    bool run_dedicated(const job& j, phase_stats& st);
+    // One timed DDR2 transfer issued `at` clocks after the phase started; returns the
+    // clock at which it completes, or false on an error response.
+    bool transfer(tlm::tlm_command cmd, uint64_t addr, uint8_t* data, uint32_t len, uint64_t at, uint64_t& done,
+                  const std::vector<sc_core::sc_time>* ready, phase_stats& st);
+    uint64_t to_clocks_ceil(const sc_core::sc_time& t) const;
+    void store_corner(unsigned image, const harris::corner& c, phase_stats& st);
+    void fail(uint32_t code, const std::string& why);
+    void drive_irq();
+    void update_irq() { irq_ev_.notify(sc_core::SC_ZERO_TIME); }
+
+    accel_arch arch_;
+    accel_timing timing_;
+    std::vector<std::unique_ptr<block_ram>> feeding_;
+    std::unique_ptr<block_ram> coord_[2];
+    std::function<void(const phase_stats&)> phase_done_;
+    phase_stats last_;
+    sc_core::sc_event start_ev_, irq_ev_;
+    job pending_{};
+    uint32_t ctrl_ = 0, status_ = 0, error_ = 0;
+    uint32_t base_ = 0, stride_ = layout::ddr2_row_bytes, width_ = 640, height_ = 480, threshold_ = 1024;
+    sc_core::sc_time phase_start_;
+};
+
+}  // namespace hvp

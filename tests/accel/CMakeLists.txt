@@ -1,0 +1,2 @@
+hvp_add_gtest(accel_tests accel SYSTEMC SOURCES accel_test.cpp LIBS hvp_harris_accel)
+target_include_directories(accel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
