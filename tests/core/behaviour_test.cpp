@@ -160,10 +160,11 @@ TEST(frames, too_small_for_a_window_yield_no_corners_and_zero_planes) {
 TEST(frames, a_row_of_the_wrong_length_is_an_error) {
     harris::sogp_stage s(10, {});
     std::vector<harris::rgb555> row(9);
-    EXPECT_THROW(s.push_row(row.data(), row.size(), [](int, const harris::sogp*) {}), harris::harris_error);
+    EXPECT_THROW(s.push_row(row.data(), row.size(), [](int, const harris::sogp_row&) {}), harris::harris_error);
     harris::cm_stage c(10, {});
-    std::vector<harris::sogp> srow(11);
-    EXPECT_THROW(c.push_row(srow.data(), srow.size(), [](int, const uint32_t*) {}), harris::harris_error);
+    std::vector<int32_t> plane(11);
+    const harris::sogp_row srow{plane.data(), plane.data(), plane.data()};
+    EXPECT_THROW(c.push_row(srow, plane.size(), [](int, const uint32_t*) {}), harris::harris_error);
     harris::nms_stage n(10, {});
     std::vector<uint32_t> crow(3);
     EXPECT_THROW(n.push_row(crow.data(), crow.size(), [](const corner&) {}), harris::harris_error);

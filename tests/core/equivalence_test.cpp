@@ -92,9 +92,9 @@ TEST(equivalence, stages_reused_for_a_second_frame_give_the_same_rows) {
     std::vector<harris::sogp> first, second;
     auto run = [&](std::vector<harris::sogp>& into) {
         int expected_row = 0;
-        auto sink = [&](int row, const harris::sogp* v) {
+        auto sink = [&](int row, const harris::sogp_row& v) {
             EXPECT_EQ(row, expected_row++);
-            into.insert(into.end(), v, v + 40);
+            for (std::size_t x = 0; x < 40; ++x) into.push_back(v.at(x));
         };
         for (std::size_t r = 0; r < 30; ++r) s.push_row(&img.pixels[r * 40], 40, sink);
         s.end_frame(sink);
