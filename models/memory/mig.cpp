@@ -19,7 +19,8 @@ std::string mig_stats::to_json() const {
 }
 
 mig::mig(sc_core::sc_module_name name, ddr2& memory, const mig_config& cfg)
-    : sc_core::sc_module(name), socket("socket"), cfg_(cfg), memory_(memory) {
+    : sc_core::sc_module(name), socket("socket"), memory_port("memory_port"), cfg_(cfg), memory_(memory) {
+    memory_port.bind(memory_.socket);
     if (cfg_.clock_ratio == 0) {
         SC_REPORT_ERROR(msg_type, (std::string(this->name()) + ": clock ratio must be at least 1").c_str());
         cfg_.clock_ratio = 1;

@@ -34,6 +34,7 @@
 
 #include <systemc>
 #include <tlm>
+#include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 
 #include <array>
@@ -77,6 +78,10 @@ public:
     enum command : uint8_t { cmd_write = 0b000, cmd_read = 0b001 };
 
     tlm_utils::simple_target_socket<mig> socket;
+    // Wired to the DDR2's socket by the constructor (the MIG is its only user). The fast
+    // path and the FIFOs call the DDR2's engine and store directly, no TLM hop; this port
+    // is the board's wiring, for debug access to the memory and for reading the netlist.
+    tlm_utils::simple_initiator_socket<mig> memory_port;
     sc_core::sc_signal<bool> phy_init_done{"phy_init_done"};
 
     mig(sc_core::sc_module_name name, ddr2& memory, const mig_config& cfg = {});
