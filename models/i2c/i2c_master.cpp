@@ -1,0 +1,93 @@
+#include "i2c_master.h"
+#include "i2c_master_regs.h"
+
+namespace hvp {
+
+using namespace i2c_regs;
+
+i2c_master::i2c_master(sc_core::sc_module_name name, i2c_bus& bus, sc_core::sc_time clock_period)
+    : register_device(name, clock_period), irq("irq"), bus_(bus) {
+    set_msg_type("i2c_master");
+    add_register("CTRL", CTRL, [this] { return ctrl_; }, [this](uint32_t v) { ctrl_ = v & (CTRL_FAST | CTRL_IRQ_EN); update_irq(); });
+    add_register("ADDR", ADDR, [this] { return addr_; }, [this](uint32_t v) { addr_ = v & 0xFF; });
+    add_register("TXDATA", TXDATA, [this] { return tx_; }, [this](uint32_t v) { tx_ = v & 0xFF; });
+    add_status("RXDATA", RXDATA, [this] { return rx_; });
+    add_register("CMD", CMD, [this] { return cmd_; }, [this](uint32_t v) { command(v); });
+    add_register("STATUS", STATUS, [this] { return status_; }, [this](uint32_t v) {
+        status_ &= ~(v & STATUS_STICKY);
+        update_irq();
+    });
+    SC_HAS_PROCESS(i2c_master);
+    SC_METHOD(finish);
+    sensitive << finish_ev_;
+    dont_initialize();
+    SC_METHOD(drive_irq);
+    sensitive << irq_ev_;
+}
+
+uint32_t i2c_master::scl_hz() const { return (ctrl_ & CTRL_FAST) ? scl_fast_hz : scl_standard_hz; }
+
+sc_core::sc_time i2c_master::bus_time(unsigned bits) const {
+    // Whole nanoseconds: 10 us and 2.5 us per bit, exact.
+    return sc_core::sc_time(double(bits) * 1e9 / scl_hz(), sc_core::SC_NS);
+}
+
+void i2c_master::reject(uint32_t status_bit, const char* why) {
+    // A rejected command ends at once, unless another is still running: that one's DONE is to come.
+    status_ |= status_bit | ((status_ & STATUS_BUSY) ? 0 : STATUS_DONE);
+    if (status_bit == STATUS_DIR_ERR) status_ |= STATUS_NACK;
+    SC_REPORT_WARNING(msg_type(), (std::string(name()) + ": " + why).c_str());
+    update_irq();
+}
+
+void i2c_master::command(uint32_t cmd) {
+    if (status_ & STATUS_BUSY) return reject(STATUS_CMD_ERR, "command written while a transfer is busy; ignored");
+    cmd_ = cmd;
+    const bool owned = status_ & STATUS_OWNED;
+    unsigned bits = 0;
+    switch (cmd) {
+    case CMD_START: bits = bits_start; break;
+    case CMD_STOP: bits = bits_stop; break;
+    case CMD_WRITE:
+    case CMD_READ:
+    case CMD_READ_LAST:
+        if (!owned) return reject(STATUS_CMD_ERR, "byte command without a START; ignored");
+        if ((cmd == CMD_WRITE) == read_mode_)
+            return reject(STATUS_DIR_ERR, cmd == CMD_WRITE ? "WRITE while addressed for read; not sent"
+                                                           : "READ while addressed for write; not sent");
+        bits = bits_byte;
+        break;
+    default: return reject(STATUS_CMD_ERR, ("unknown command " + std::to_string(cmd) + "; ignored").c_str());
+    }
+    status_ = (status_ & ~(STATUS_DONE | STATUS_NACK)) | STATUS_BUSY;
+    update_irq();
+    finish_ev_.notify(bus_time(bits));
+}
+
+void i2c_master::finish() {
+    bool ack = true;
+    switch (cmd_) {
+    case CMD_START:
+        read_mode_ = addr_ & ADDR_READ;
+        ack = bus_.start(static_cast<uint8_t>(addr_ & 0x7F), read_mode_);
+        status_ |= STATUS_OWNED;
+        break;
+    case CMD_WRITE: ack = bus_.write(static_cast<uint8_t>(tx_)); break;
+    case CMD_READ:
+    case CMD_READ_LAST:
+        // With nobody addressed the line stays high: 0xFF, and no ACK came from a slave.
+        ack = bus_.active() != nullptr;
+        rx_ = bus_.read(cmd_ == CMD_READ_LAST);
+        break;
+    case CMD_STOP:
+        bus_.stop();
+        status_ &= ~STATUS_OWNED;
+        break;
+    }
+    status_ = (status_ & ~STATUS_BUSY) | STATUS_DONE | (ack ? 0 : STATUS_NACK);
+    update_irq();
+}
+
+void i2c_master::drive_irq() { irq.write((ctrl_ & CTRL_IRQ_EN) && (status_ & STATUS_DONE)); }
+
+}  // namespace hvp
