@@ -1,0 +1,71 @@
+// The FPGA's driver of one OV7720: receives the sensor's rows (dvp_if) and writes
+// them alternately into two row block RAMs, because the sensor's PCLK is not the
+// DDR2 clock (paper, section IV). Register map and rules in camera_driver_regs.h.
+//
+// The BRs are hvp::block_ram: port A is the camera side (16-bit pixels), written
+// by this model through its own initiator sockets, one transaction per row; port
+// B (`width_b_bits`, 128 by default like the MIG's user word) is for the
+// controller's datapath: map br(k).port_b on a bus (it must be bound, like any
+// TLM target socket), or read row_data(k) directly. Either way the row is taken
+// by release(k) or the RELEASE register.
+#pragma once
+
+#include "block_ram.h"
+#include "dvp.h"
+#include "register_device.h"
+
+#include <tlm_utils/simple_initiator_socket.h>
+
+#include <functional>
+
+namespace hvp {
+
+class camera_driver : public register_device, public dvp_if {
+public:
+    struct row_info {
+        bool full = false;
+        uint32_t frame = 0;  // the driver's frame number (from 0 since the first capture)
+        uint32_t row = 0;
+        uint32_t bytes = 0;
+    };
+    using row_ready_fn = std::function<void(unsigned br, const row_info&)>;
+
+    sc_core::sc_signal<bool> irq;
+
+    camera_driver(sc_core::sc_module_name name, sc_core::sc_time clock_period = sc_core::sc_time(10, sc_core::SC_NS),
+                  unsigned width_b_bits = 128);
+
+    block_ram& br(unsigned k) { return k ? br1_ : br0_; }
+    const block_ram& br(unsigned k) const { return k ? br1_ : br0_; }
+    const uint8_t* row_data(unsigned k) const { return br(k).data(); }
+    row_info info(unsigned k) const { return info_[k & 1]; }
+    void release(unsigned k);
+    // Called (in the sensor's process) when a BR has just been filled.
+    void on_row_ready(row_ready_fn fn) { row_ready_ = std::move(fn); }
+
+    uint32_t status() const;
+    uint64_t overruns() const { return overruns_; }
+    uint32_t frame_count() const { return frames_; }
+
+    // dvp_if
+    void dvp_frame_start(uint64_t frame) override;
+    void dvp_row_done(const dvp_row& row) override;
+    void dvp_frame_end(uint64_t frame) override;
+
+private:
+    void drive_irq();
+    void update_irq() { irq_ev_.notify(sc_core::SC_ZERO_TIME); }
+
+    block_ram br0_, br1_;
+    tlm_utils::simple_initiator_socket<camera_driver> write_port_[2];
+    row_info info_[2];
+    row_ready_fn row_ready_;
+    uint32_t ctrl_ = 0, sticky_ = 0, frames_ = 0, rows_ = 0;
+    uint64_t overruns_ = 0, stored_ = 0;
+    unsigned next_ = 0;        // BR the next row goes to
+    unsigned oldest_ = 0;      // with both full, the BR filled first
+    bool capturing_ = false;
+    sc_core::sc_event irq_ev_;
+};
+
+}  // namespace hvp

@@ -1,0 +1,31 @@
+// The link from a sensor's DVP port (8 data lines, PCLK, HREF, VSYNC) to the
+// FPGA's camera driver, at the granularity that keeps the platform fast: one call
+// per row when its HREF falls, with the row's bytes in output order, and one call
+// at each VSYNC edge that bounds a frame. No per-pixel process anywhere.
+#pragma once
+
+#include <systemc>
+
+#include <cstddef>
+#include <cstdint>
+
+namespace hvp {
+
+struct dvp_row {
+    uint64_t frame = 0;            // the sensor's output frame number, from 0
+    unsigned row = 0;              // row within the frame, from 0 (top of the output)
+    const uint8_t* bytes = nullptr;
+    std::size_t size = 0;          // bytes in the row: 2 per pixel
+};
+
+class dvp_if : public virtual sc_core::sc_interface {
+public:
+    // VSYNC rises: frame `frame` begins (its first row follows within the frame).
+    virtual void dvp_frame_start(uint64_t frame) = 0;
+    // HREF of a row has just fallen: all its bytes have been sent.
+    virtual void dvp_row_done(const dvp_row& row) = 0;
+    // The frame period of `frame` is over (the instant the next VSYNC would rise).
+    virtual void dvp_frame_end(uint64_t frame) = 0;
+};
+
+}  // namespace hvp

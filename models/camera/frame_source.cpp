@@ -1,0 +1,215 @@
+#include "frame_source.h"
+
+#include "imaging/rgb555.h"
+#include "imaging/scene.h"
+
+#include <opencv2/videoio.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace hvp {
+namespace fs = std::filesystem;
+
+void frame_source::check_index(uint64_t n) const {
+    if (n >= frame_count())
+        throw frame_source_error(describe() + ": frame " + std::to_string(n) + " asked for, but it has only " +
+                                 std::to_string(frame_count()) + " frame(s)");
+}
+
+namespace {
+
+uint64_t limit(uint64_t have, uint64_t max_frames, const std::string& what) {
+    if (max_frames == 0) throw frame_source_error(what + ": zero frames requested");
+    return std::min(have, max_frames);
+}
+
+cv::Mat load(const std::string& path) {
+    try {
+        return imaging::load_picture(path);
+    } catch (const imaging::image_error& e) {
+        throw frame_source_error(e.what());
+    }
+}
+
+// A list of picture files, read when asked for (a long sequence need not fit in memory).
+class file_list_source : public frame_source {
+public:
+    file_list_source(std::vector<std::string> files, std::string what, uint64_t max_frames)
+        : files_(std::move(files)), what_(std::move(what)), count_(limit(files_.size(), max_frames, what_)) {
+        load(files_.front());  // an unreadable first picture fails now, not mid-run
+    }
+    uint64_t frame_count() const override { return count_; }
+    cv::Mat frame(uint64_t n) override {
+        check_index(n);
+        return load(files_[n]);
+    }
+    std::string describe() const override { return what_; }
+
+private:
+    std::vector<std::string> files_;
+    std::string what_;
+    uint64_t count_;
+};
+
+class still_source : public frame_source {
+public:
+    still_source(cv::Mat picture, std::string what, uint64_t max_frames)
+        : picture_(std::move(picture)), what_(std::move(what)), count_(limit(unlimited, max_frames, what_)) {}
+    uint64_t frame_count() const override { return count_; }
+    cv::Mat frame(uint64_t n) override {
+        check_index(n);
+        return picture_;
+    }
+    std::string describe() const override { return what_; }
+
+private:
+    cv::Mat picture_;
+    std::string what_;
+    uint64_t count_;
+};
+
+class memory_source : public frame_source {
+public:
+    memory_source(std::vector<cv::Mat> frames, std::string what) : frames_(std::move(frames)), what_(std::move(what)) {
+        if (frames_.empty()) throw frame_source_error(what_ + ": zero frames requested");
+        for (const auto& f : frames_)
+            if (f.empty()) throw frame_source_error(what_ + ": an empty picture");
+    }
+    uint64_t frame_count() const override { return frames_.size(); }
+    cv::Mat frame(uint64_t n) override {
+        check_index(n);
+        return frames_[n];
+    }
+    std::string describe() const override { return what_; }
+
+private:
+    std::vector<cv::Mat> frames_;
+    std::string what_;
+};
+
+class video_source : public frame_source {
+public:
+    video_source(const std::string& path, uint64_t max_frames) : path_(path), what_("video " + path) {
+        if (!std::ifstream(path).good()) throw frame_source_error(path + ": no such file or not readable");
+        open();
+        // Count by decoding: CAP_PROP_FRAME_COUNT is an estimate for some containers,
+        // and the frame count is a contract (asking past the end is an error).
+        uint64_t n = 0;
+        cv::Mat m;
+        while (cap_.read(m) && !m.empty()) ++n;
+        if (n == 0) throw frame_source_error(path + ": not a video OpenCV can read (no frame decoded)");
+        count_ = limit(n, max_frames, what_);
+        open();
+    }
+    uint64_t frame_count() const override { return count_; }
+    cv::Mat frame(uint64_t n) override {
+        check_index(n);
+        if (n + 1 == next_ && !last_.empty()) return last_;
+        if (n < next_) open();  // going back: decode again from the start
+        cv::Mat m;
+        while (next_ <= n) {
+            if (!cap_.read(m) || m.empty())
+                throw frame_source_error(what_ + ": frame " + std::to_string(next_) + " could not be decoded");
+            ++next_;
+        }
+        last_ = m.clone();
+        return last_;
+    }
+    std::string describe() const override { return what_; }
+
+private:
+    void open() {
+        cap_.release();
+        if (!cap_.open(path_)) throw frame_source_error(path_ + ": not a video OpenCV can read");
+        next_ = 0;
+        last_.release();
+    }
+    std::string path_, what_;
+    cv::VideoCapture cap_;
+    uint64_t count_ = 0, next_ = 0;
+    cv::Mat last_;
+};
+
+bool is_picture_name(const fs::path& p) {
+    static const char* exts[] = {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".ppm", ".pgm", ".pnm", ".webp"};
+    std::string e = p.extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return std::find(std::begin(exts), std::end(exts), e) != std::end(exts);
+}
+
+bool is_video_name(const std::string& path) {
+    static const char* exts[] = {".avi", ".mp4", ".mkv", ".mov", ".mjpeg", ".mjpg", ".webm", ".mpg", ".mpeg", ".m4v"};
+    std::string e = fs::path(path).extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return std::find(std::begin(exts), std::end(exts), e) != std::end(exts);
+}
+
+std::string numbered(const std::string& pattern, long i) {
+    std::vector<char> buf(pattern.size() + 32);
+    std::snprintf(buf.data(), buf.size(), pattern.c_str(), i);
+    return buf.data();
+}
+
+}  // namespace
+
+std::unique_ptr<frame_source> make_picture_source(const std::string& path, uint64_t max_frames) {
+    return std::make_unique<still_source>(load(path), "picture " + path, max_frames);
+}
+
+std::unique_ptr<frame_source> make_sequence_source(const std::string& pattern, uint64_t max_frames) {
+    // Exactly one integer conversion (%d, %04d, ...) and no other '%': the pattern goes to snprintf.
+    const auto pct = pattern.find('%');
+    const auto d = pattern.find_first_of("di", pct);
+    if (pct == std::string::npos || d == std::string::npos || pattern.find('%', d) != std::string::npos ||
+        pattern.find_first_not_of("0123456789", pct + 1) != d)
+        throw frame_source_error(pattern + ": a sequence pattern needs exactly one %d-style number (e.g. img_%04d.png)");
+    long first = fs::exists(numbered(pattern, 0)) ? 0 : 1;
+    std::vector<std::string> files;
+    for (long i = first; fs::exists(numbered(pattern, i)); ++i) files.push_back(numbered(pattern, i));
+    if (files.empty()) throw frame_source_error(pattern + ": no picture numbered 0 or 1 (empty sequence)");
+    return std::make_unique<file_list_source>(std::move(files), "sequence " + pattern, max_frames);
+}
+
+std::unique_ptr<frame_source> make_folder_source(const std::string& dir, uint64_t max_frames) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw frame_source_error(dir + ": no such folder");
+    std::vector<std::string> files;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+        if (e.is_regular_file() && is_picture_name(e.path())) files.push_back(e.path().string());
+    if (ec) throw frame_source_error(dir + ": folder cannot be read (" + ec.message() + ")");
+    if (files.empty()) throw frame_source_error(dir + ": empty folder (no picture files in it)");
+    std::sort(files.begin(), files.end());
+    return std::make_unique<file_list_source>(std::move(files), "folder " + dir, max_frames);
+}
+
+std::unique_ptr<frame_source> make_video_source(const std::string& path, uint64_t max_frames) {
+    return std::make_unique<video_source>(path, max_frames);
+}
+
+std::unique_ptr<frame_source> make_scene_source(stereo_view view, uint64_t max_frames) {
+    const auto scene = imaging::make_stereo_scene(640, 480);
+    const bool left = view == stereo_view::left;
+    return std::make_unique<still_source>(left ? scene.left.bgr : scene.right.bgr,
+                                          left ? "built-in scene (left view)" : "built-in scene (right view)",
+                                          max_frames);
+}
+
+std::unique_ptr<frame_source> make_memory_source(std::vector<cv::Mat> frames, std::string name) {
+    return std::make_unique<memory_source>(std::move(frames), std::move(name));
+}
+
+std::unique_ptr<frame_source> open_frame_source(const std::string& spec, uint64_t max_frames) {
+    if (spec == "scene:left" || spec == "scene") return make_scene_source(stereo_view::left, max_frames);
+    if (spec == "scene:right") return make_scene_source(stereo_view::right, max_frames);
+    if (spec.empty()) throw frame_source_error("empty frame source name");
+    std::error_code ec;
+    if (fs::is_directory(spec, ec)) return make_folder_source(spec, max_frames);
+    if (spec.find('%') != std::string::npos) return make_sequence_source(spec, max_frames);
+    if (is_video_name(spec)) return make_video_source(spec, max_frames);
+    return make_picture_source(spec, max_frames);
+}
+
+}  // namespace hvp

@@ -1,0 +1,224 @@
+#include "ov7720.h"
+#include "ov7720_regs.h"
+
+#include "imaging/rgb555.h"
+
+#include <sstream>
+
+namespace hvp {
+
+using namespace ov7720_regs;
+
+namespace {
+const char* const msg = "hvp/ov7720";
+
+// Reset values of the OV7725 register map (the OV7720 shares it), as listed in the
+// datasheet's register table; addresses not listed read 0x00. Only the registers
+// ov7720_regs.h names are implemented; the rest read these values whatever is written.
+constexpr std::pair<uint8_t, uint8_t> reset_table[] = {
+    {0x01, 0x80}, {0x02, 0x80}, {0x09, 0x01}, {PID, PID_VALUE}, {VER, VER_VALUE}, {COM3, COM3_RESET},
+    {COM4, COM4_RESET}, {0x0E, 0x01}, {0x0F, 0x43}, {0x10, 0x40}, {CLKRC, CLKRC_RESET}, {COM7, COM7_RESET_VALUE},
+    {0x13, 0x8F}, {0x14, 0x4A}, {HSTART, HSTART_RESET}, {HSIZE, HSIZE_RESET}, {VSTART, VSTART_RESET},
+    {VSIZE, VSIZE_RESET}, {0x1B, 0x40}, {MIDH, 0x7F}, {MIDL, 0xA2}, {0x20, 0x10}, {0x22, 0xFF}, {0x23, 0x01},
+    {0x24, 0x75}, {0x25, 0x63}, {0x26, 0xD4}, {0x29, 0xA0}, {0x2C, 0xF0}, {HREF, HREF_RESET},
+};
+
+bool implemented(uint8_t a) {
+    switch (a) {
+    case COM3: case COM4: case CLKRC: case COM7: case HSTART: case HSIZE: case VSTART: case VSIZE: case HREF:
+        return true;
+    default: return false;
+    }
+}
+bool read_only(uint8_t a) { return a == PID || a == VER || a == MIDH || a == MIDL; }
+
+// The DSP's colour bars: 8 bars of width/8 columns, full-scale corners of the RGB cube.
+uint16_t colour_bar(unsigned col, unsigned width, bool rgb565) {
+    static const unsigned rgb[8][3] = {{1, 1, 1}, {1, 1, 0}, {0, 1, 1}, {0, 1, 0},
+                                       {1, 0, 1}, {1, 0, 0}, {0, 0, 1}, {0, 0, 0}};
+    const unsigned* c = rgb[std::min(7u, col * 8 / width)];
+    return rgb565 ? uint16_t((c[0] * 31) << 11 | (c[1] * 63) << 5 | c[2] * 31)
+                  : uint16_t((c[0] * 31) << 10 | (c[1] * 31) << 5 | c[2] * 31);
+}
+}  // namespace
+
+ov7720::ov7720(sc_core::sc_module_name name, std::unique_ptr<frame_source> source, ov7720_config config)
+    : sc_core::sc_module(name), dvp("dvp"), source_(std::move(source)), config_(config) {
+    if (!source_) throw frame_source_error(std::string(this->name()) + ": no frame source");
+    if (config_.xclk_hz < 10000000 || config_.xclk_hz > 48000000)
+        throw frame_source_error(std::string(this->name()) + ": XCLK " + std::to_string(config_.xclk_hz) +
+                                 " Hz is outside the sensor's 10..48 MHz");
+    reset_registers();
+    SC_HAS_PROCESS(ov7720);
+    SC_THREAD(run);
+}
+
+void ov7720::reset_registers() {
+    regs_.fill(0);
+    for (const auto& [a, v] : reset_table) regs_[a] = v;
+}
+
+uint8_t ov7720::read_register(uint8_t a) const { return regs_[a]; }
+
+void ov7720::write_register(uint8_t a, uint8_t v) {
+    std::ostringstream m;
+    m << name() << ": SCCB write 0x" << std::hex << unsigned(v) << " to register 0x" << unsigned(a);
+    if (read_only(a)) {
+        SC_REPORT_WARNING(msg, (m.str() + ": read-only ID register, ignored").c_str());
+        return;
+    }
+    if (!implemented(a)) {
+        // Kept visible: the firmware may rely on a setting the model does not have.
+        ignored_writes_.emplace_back(a, v);
+        SC_REPORT_INFO(msg, (m.str() + ": register not modelled, it keeps reading its reset value").c_str());
+        return;
+    }
+    if (a == COM7 && (v & COM7_RESET)) {
+        reset_registers();  // the reset bit clears itself
+        return;
+    }
+    regs_[a] = v;
+    if (a == COM7) {
+        if (v & COM7_QVGA) SC_REPORT_WARNING(msg, (m.str() + ": QVGA is not modelled; output stays VGA").c_str());
+        const uint8_t fmt = v & COM7_FMT_MASK;
+        if ((v & COM7_OUT_MASK) == COM7_OUT_RGB && fmt != COM7_FMT_RGB555 && fmt != COM7_FMT_RGB565)
+            SC_REPORT_WARNING(msg, (m.str() + ": only RGB555 and RGB565 are modelled; no output").c_str());
+        else if ((v & COM7_OUT_MASK) != COM7_OUT_RGB && (v & COM7_OUT_MASK) != 0)
+            SC_REPORT_WARNING(msg, (m.str() + ": raw Bayer output is not modelled; no output").c_str());
+    }
+}
+
+double ov7720::pclk_hz() const {
+    static const unsigned pll[4] = {1, 4, 6, 8};
+    const double f = double(config_.xclk_hz) * pll[regs_[COM4] >> 6];
+    const uint8_t clkrc = regs_[CLKRC];
+    return (clkrc & CLKRC_NO_PRESCALE) ? f : f / (2.0 * ((clkrc & CLKRC_DIV_MASK) + 1));
+}
+
+sc_core::sc_time ov7720::pclk_time(uint64_t pclk) const {
+    static const unsigned pll[4] = {1, 4, 6, 8};
+    const uint8_t clkrc = regs_[CLKRC];
+    // ps = pclk x 1e12 / f_PCLK, in integers so that row times are exact.
+    const unsigned __int128 num = static_cast<unsigned __int128>(pclk) * 1000000000000ull *
+                                  ((clkrc & CLKRC_NO_PRESCALE) ? 1u : 2u * ((clkrc & CLKRC_DIV_MASK) + 1u));
+    const uint64_t den = config_.xclk_hz * pll[regs_[COM4] >> 6];
+    return sc_core::sc_time(double(static_cast<uint64_t>(num / den)), sc_core::SC_PS);
+}
+
+sc_core::sc_time ov7720::line_time() const { return pclk_time(pclk_per_line); }
+sc_core::sc_time ov7720::frame_time() const { return pclk_time(uint64_t(pclk_per_line) * lines_per_frame); }
+
+bool ov7720::output_enabled() const {
+    const uint8_t c = regs_[COM7];
+    const uint8_t fmt = c & COM7_FMT_MASK;
+    return (c & COM7_OUT_MASK) == COM7_OUT_RGB && (fmt == COM7_FMT_RGB555 || fmt == COM7_FMT_RGB565);
+}
+
+ov7720::window ov7720::current_window() {
+    const uint8_t href = regs_[HREF];
+    const int x = int((regs_[HSTART] << 2) | ((href >> 4) & 3)) - (HSTART_RESET << 2);
+    const int y = int((regs_[VSTART] << 1) | ((href >> 6) & 1)) - (VSTART_RESET << 1);
+    const int w = (regs_[HSIZE] << 2) | (href & 3);
+    const int h = (regs_[VSIZE] << 1) | ((href >> 2) & 1);
+    window win{unsigned(std::clamp(x, 0, int(width) - 1)), unsigned(std::clamp(y, 0, int(height) - 1)), 0, 0};
+    win.w = unsigned(std::clamp(w, 1, int(width - win.x)));
+    win.h = unsigned(std::clamp(h, 1, int(height - win.y)));
+    if ((int(win.x) != x || int(win.y) != y || int(win.w) != w || int(win.h) != h) && !warned_window_) {
+        warned_window_ = true;
+        std::ostringstream m;
+        m << name() << ": window " << w << "x" << h << " at (" << x << ", " << y << ") leaves the 640x480 array; clipped to "
+          << win.w << "x" << win.h << " at (" << win.x << ", " << win.y << ")";
+        SC_REPORT_WARNING(msg, m.str().c_str());
+    }
+    return win;
+}
+
+bool ov7720::prepare_frame(const window& win, bool rgb565) {
+    const uint8_t com3 = regs_[COM3];
+    words_.resize(std::size_t(win.w) * win.h);
+    if (com3 & COM3_COLOUR_BAR) {
+        // The bars come from the DSP, after the array: mirror and flip do not move them.
+        for (unsigned r = 0; r < win.h; ++r)
+            for (unsigned c = 0; c < win.w; ++c) words_[std::size_t(r) * win.w + c] = colour_bar(c, win.w, rgb565);
+        return true;
+    }
+    if (source_frame_ >= source_->frame_count()) return false;
+    cv::Mat pic = source_->frame(source_frame_++);
+    if (pic.cols != int(width) || pic.rows != int(height)) {
+        if (!warned_resize_) {
+            warned_resize_ = true;
+            std::ostringstream m;
+            m << name() << ": " << source_->describe() << " is " << pic.cols << "x" << pic.rows
+              << ", resized to 640x480 (INTER_AREA)";
+            SC_REPORT_WARNING(msg, m.str().c_str());
+        }
+        pic = imaging::fit_to(pic, width, height);
+    }
+    const harris::image555 img = imaging::to_rgb555(pic);  // c8 >> 3, exactly
+    cv::Mat bgr;
+    if (rgb565) bgr = pic.channels() == 3 ? pic : cv::Mat();
+    for (unsigned r = 0; r < win.h; ++r) {
+        // Flip and mirror act on the array readout, so on the whole window.
+        const unsigned sr = (com3 & COM3_VFLIP) ? height - 1 - (win.y + r) : win.y + r;
+        for (unsigned c = 0; c < win.w; ++c) {
+            const unsigned sc = (com3 & COM3_MIRROR) ? width - 1 - (win.x + c) : win.x + c;
+            uint16_t p = img.at(sr, sc);
+            if (rgb565) {
+                // Green keeps 6 bits: g8 >> 2, from the 8-bit picture when it has 3 channels.
+                const unsigned g6 = bgr.empty() ? (harris::green5(p) << 1) : (bgr.at<cv::Vec3b>(sr, sc)[1] >> 2);
+                p = uint16_t(harris::red5(p) << 11 | g6 << 5 | harris::blue5(p));
+            }
+            words_[std::size_t(r) * win.w + c] = p;
+        }
+    }
+    return true;
+}
+
+void ov7720::wait_until(const sc_core::sc_time& t) {
+    if (t > sc_core::sc_time_stamp()) wait(t - sc_core::sc_time_stamp());
+}
+
+void ov7720::run() {
+    wait(config_.phase_offset);
+    for (;;) {
+        // Everything a frame depends on is latched at its VSYNC, as the sensor does.
+        const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+        const uint64_t frame_pclk = uint64_t(pclk_per_line) * lines_per_frame;
+        const sc_core::sc_time t_end = t0 + pclk_time(frame_pclk);
+        bool active = output_enabled() && !done_;
+        const window win = current_window();
+        const bool rgb565 = (regs_[COM7] & COM7_FMT_MASK) == COM7_FMT_RGB565;
+        const bool swap = regs_[COM3] & COM3_SWAP_BYTES;
+        std::vector<sc_core::sc_time> row_end(win.h);
+        for (unsigned r = 0; r < win.h; ++r)
+            row_end[r] = t0 + pclk_time(uint64_t(first_active_line + win.y + r) * pclk_per_line + 2ull * (win.x + win.w));
+        if (active && !prepare_frame(win, rgb565)) {
+            active = false;
+            done_ = true;
+            SC_REPORT_INFO(msg, (std::string(name()) + ": " + source_->describe() + " has no frame left").c_str());
+            source_done_.notify(sc_core::SC_ZERO_TIME);
+        }
+        if (!active) {
+            wait_until(t_end);
+            continue;
+        }
+        const uint64_t n = frames_sent_;
+        dvp->dvp_frame_start(n);
+        row_bytes_.resize(2 * std::size_t(win.w));
+        for (unsigned r = 0; r < win.h; ++r) {
+            const uint16_t* w = &words_[std::size_t(r) * win.w];
+            for (unsigned c = 0; c < win.w; ++c) {
+                const uint8_t hi = uint8_t(w[c] >> 8), lo = uint8_t(w[c] & 0xFF);
+                row_bytes_[2 * c] = swap ? lo : hi;
+                row_bytes_[2 * c + 1] = swap ? hi : lo;
+            }
+            wait_until(row_end[r]);
+            dvp->dvp_row_done(dvp_row{n, r, row_bytes_.data(), row_bytes_.size()});
+        }
+        wait_until(t_end);
+        ++frames_sent_;
+        dvp->dvp_frame_end(n);
+    }
+}
+
+}  // namespace hvp

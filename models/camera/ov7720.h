@@ -1,0 +1,85 @@
+// The OmniVision OV7720 sensor: a frame source behind the sensor's SCCB register
+// file and its DVP output timing. One instance per camera; each sits on its own
+// SCCB bus (both answer 0x21) and runs from its own XCLK, free of the other.
+//
+// Timing comes from the pixel clock only:
+//   f_PCLK = XCLK x PLL / (2 x (CLKRC[5:0] + 1))   (CLKRC[6] set: XCLK x PLL)
+// with PLL = 1 / 4 / 6 / 8 from COM4[7:6]. A line is 1568 PCLK (784 pixel times of
+// 2 bytes), a frame 510 lines; VSYNC starts the frame and row r (of the window) is
+// on line 22 + r. A row goes to the driver as ONE call (dvp_if::dvp_row_done) at
+// the instant its HREF falls: the line start + 2 x (window end column) PCLK. The
+// clock, format and window registers are taken at each frame start.
+//
+// Output needs COM7 = RGB with RGB555 or RGB565 (after reset COM7 selects YUV: no
+// output). Pixels are converted exactly: RGB555 = c8 >> 3 per channel; RGB565 green
+// = g8 >> 2. The 16-bit word goes MSB first, LSB first when COM3[3] is set.
+#pragma once
+
+#include "dvp.h"
+#include "frame_source.h"
+#include "i2c_bus.h"
+
+#include <systemc>
+
+#include <array>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace hvp {
+
+struct ov7720_config {
+    uint64_t xclk_hz = 24000000;                              // the typical XCLK (10..48 MHz)
+    sc_core::sc_time phase_offset = sc_core::SC_ZERO_TIME;    // start of its first frame period
+};
+
+class ov7720 : public sc_core::sc_module, public i2c_register_device {
+public:
+    sc_core::sc_port<dvp_if> dvp;
+
+    // Throws frame_source_error for a null source or an XCLK outside 10..48 MHz.
+    ov7720(sc_core::sc_module_name name, std::unique_ptr<frame_source> source, ov7720_config config = {});
+
+    // The register file as SCCB sees it (no side effects on read); also what the
+    // SCCB slave (i2c_register_device, at ov7720_regs::sccb_address) calls.
+    uint8_t read_register(uint8_t address) const override;
+    void write_register(uint8_t address, uint8_t value) override;
+
+    // The pixel clock the registers select now, and the time of `pclk` periods of it
+    // (rounded down to the picosecond).
+    double pclk_hz() const;
+    sc_core::sc_time pclk_time(uint64_t pclk) const;
+    sc_core::sc_time line_time() const;
+    sc_core::sc_time frame_time() const;
+
+    uint64_t frames_sent() const { return frames_sent_; }
+    frame_source& source() { return *source_; }
+    // Notified once the source has no frame left (the sensor then stays dark).
+    const sc_core::sc_event& source_done() const { return source_done_; }
+    // Writes to registers the model does not implement, in order (they are logged too).
+    const std::vector<std::pair<uint8_t, uint8_t>>& unimplemented_writes() const { return ignored_writes_; }
+
+private:
+    struct window {
+        unsigned x, y, w, h;
+    };
+    void run();  // SC_THREAD: one frame period per iteration
+    void reset_registers();
+    bool output_enabled() const;
+    window current_window();
+    // Fills words_ (w x h, row-major) with the next picture or the colour bars.
+    bool prepare_frame(const window& win, bool rgb565);
+    void wait_until(const sc_core::sc_time& t);
+
+    std::unique_ptr<frame_source> source_;
+    ov7720_config config_;
+    std::array<uint8_t, 256> regs_{};
+    std::vector<std::pair<uint8_t, uint8_t>> ignored_writes_;
+    uint64_t frames_sent_ = 0, source_frame_ = 0;
+    bool warned_resize_ = false, warned_window_ = false, done_ = false;
+    std::vector<uint16_t> words_;
+    std::vector<uint8_t> row_bytes_;
+    sc_core::sc_event source_done_;
+};
+
+}  // namespace hvp

@@ -1,0 +1,172 @@
+// The camera driver: rows alternate between the two row BRs, each BR holds one
+// whole row until released, an overrun drops whole rows (counted, flagged, warned),
+// and the BRs read the same through the direct accessor and through TLM.
+#include "camera_driver.h"
+#include "camera_driver_regs.h"
+#include "dvp_recorder.h"
+#include "ov7720.h"
+#include "ov7720_regs.h"
+#include "reg_port.h"
+#include "sc_testing.h"
+
+#include <cstring>
+
+using namespace sc_core;
+namespace cam = hvp::camera_regs;
+namespace ov = hvp::ov7720_regs;
+
+namespace {
+
+cv::Mat random_picture(int seed) {
+    cv::Mat m(480, 640, CV_8UC3);
+    cv::RNG rng(seed);
+    rng.fill(m, cv::RNG::UNIFORM, 0, 256);
+    return m;
+}
+
+// A sensor feeding the driver, with a recorder on the side to know what was sent.
+struct tee : sc_module, hvp::dvp_if {
+    sc_port<hvp::dvp_if, 2> out{"out"};
+    explicit tee(sc_module_name n) : sc_module(n) {}
+    void dvp_frame_start(uint64_t f) override { for (int i = 0; i < out.size(); ++i) out[i]->dvp_frame_start(f); }
+    void dvp_row_done(const hvp::dvp_row& r) override { for (int i = 0; i < out.size(); ++i) out[i]->dvp_row_done(r); }
+    void dvp_frame_end(uint64_t f) override { for (int i = 0; i < out.size(); ++i) out[i]->dvp_frame_end(f); }
+};
+
+struct bench : sc_module {
+    hvp::ov7720 sensor;
+    tee split{"split"};
+    hvp::camera_driver driver{"driver"};
+    hvp::test::dvp_recorder sent{"sent"};
+    hvp::test::reg_port port{"port"};
+    hvp::test::reg_port br_port{"br_port"}, br0_port{"br0_port"};
+    explicit bench(sc_module_name n, int frames = 2)
+        : sc_module(n), sensor("sensor", hvp::make_memory_source(std::vector<cv::Mat>(frames, random_picture(5)))) {
+        sensor.dvp.bind(split);
+        split.out.bind(driver);
+        split.out.bind(sent);
+        port.out.bind(driver.socket);
+        br_port.out.bind(driver.br(1).port_b);
+        br0_port.out.bind(driver.br(0).port_b);
+        sensor.write_register(ov::COM7, ov::COM7_VGA_RGB555);
+        sensor.write_register(ov::COM3, ov::COM3_SWAP_BYTES);
+    }
+    sc_time frame_time() const { return sensor.frame_time(); }
+};
+
+TEST(camera_driver, rows_alternate_between_the_two_brs) {
+    bench b("b", 1);
+    std::vector<std::pair<unsigned, hvp::camera_driver::row_info>> ready;
+    std::vector<std::vector<uint8_t>> copied;
+    // A controller that takes each row at once, through the direct accessor.
+    b.driver.on_row_ready([&](unsigned k, const hvp::camera_driver::row_info& i) {
+        ready.emplace_back(k, i);
+        copied.emplace_back(b.driver.row_data(k), b.driver.row_data(k) + i.bytes);
+        b.driver.release(k);
+    });
+    hvp::testing::run([&] {
+        b.port.write(cam::CTRL, cam::CTRL_ENABLE);
+        wait(b.frame_time() + sc_time(1, SC_US));
+        EXPECT_EQ(b.port.read(cam::FRAME_COUNT), 1u);
+        EXPECT_EQ(b.port.read(cam::ROW_COUNT), 480u);
+        EXPECT_EQ(b.port.read(cam::OVERRUN_COUNT), 0u);
+        EXPECT_EQ(b.port.read(cam::STATUS), cam::STATUS_FRAME_END);
+    });
+    ASSERT_EQ(ready.size(), 480u);
+    for (unsigned r = 0; r < 480; ++r) {
+        EXPECT_EQ(ready[r].first, r % 2) << r;  // even rows in BR0, odd rows in BR1
+        EXPECT_EQ(ready[r].second.row, r);
+        EXPECT_EQ(ready[r].second.frame, 0u);
+        EXPECT_EQ(copied[r], b.sent.rows[r].bytes) << r;
+    }
+}
+
+TEST(camera_driver, status_irq_info_and_release_through_registers_and_tlm) {
+    bench b("b");
+    hvp::testing::run([&] {
+        b.port.write(cam::CTRL, cam::CTRL_ENABLE | cam::CTRL_IRQ_EN);
+        wait(b.driver.irq.posedge_event());
+        // Row 0 is in BR0 at the instant its HREF ended.
+        EXPECT_EQ(sc_time_stamp(), b.sent.rows[0].time);
+        EXPECT_EQ(b.port.read(cam::STATUS), cam::STATUS_BR0_FULL | cam::STATUS_CAPTURING);
+        EXPECT_EQ(b.port.read(cam::BR0_INFO), 0u);
+        EXPECT_EQ(b.port.read(cam::ROW_BYTES), 1280u);
+        EXPECT_EQ(0, std::memcmp(b.driver.row_data(0), b.sent.rows[0].bytes.data(), 1280));
+        b.port.write(cam::RELEASE, 1);
+        wait(SC_ZERO_TIME);
+        wait(SC_ZERO_TIME);
+        EXPECT_FALSE(b.driver.irq.read());
+        wait(b.driver.irq.posedge_event());
+        EXPECT_EQ(b.port.read(cam::STATUS), cam::STATUS_BR1_FULL | cam::STATUS_CAPTURING | cam::STATUS_OLDEST_BR1);
+        EXPECT_EQ(cam::info_row(b.port.read(cam::BR1_INFO)), 1u);
+        // BR1 through its bus port (port B), the way the controller's datapath reads it.
+        std::vector<uint8_t> row(1280);
+        ASSERT_EQ(b.br_port.access(tlm::TLM_READ_COMMAND, 0, row.data(), 1280), tlm::TLM_OK_RESPONSE);
+        EXPECT_EQ(row, b.sent.rows[1].bytes);
+        b.port.write(cam::RELEASE, 2);
+        EXPECT_EQ(b.port.read(cam::STATUS), cam::STATUS_CAPTURING);
+    });
+}
+
+TEST(camera_driver, an_overrun_drops_whole_rows_counts_and_flags_them) {
+    bench b("b");
+    hvp::testing::expect_reports expect;
+    hvp::testing::run([&] {
+        b.port.write(cam::CTRL, cam::CTRL_ENABLE);
+        // Nobody takes the rows: rows 0 and 1 fill the BRs, the third row overruns.
+        wait(b.frame_time() / 2);
+        EXPECT_EQ(b.port.read(cam::STATUS) & (cam::STATUS_BR0_FULL | cam::STATUS_BR1_FULL | cam::STATUS_OVERRUN),
+                  cam::STATUS_BR0_FULL | cam::STATUS_BR1_FULL | cam::STATUS_OVERRUN);
+        const uint32_t so_far = b.port.read(cam::OVERRUN_COUNT);
+        EXPECT_EQ(so_far, b.sent.rows.size() - 2);
+        // Free BR0 mid-frame: the next row (whatever its parity) goes there, whole.
+        b.port.write(cam::RELEASE, 1);
+        wait(b.frame_time() / 2 + sc_time(1, SC_US));
+        const unsigned taken = 480 - 2 - b.port.read(cam::OVERRUN_COUNT);
+        EXPECT_EQ(taken, 1u);
+        const uint32_t info0 = b.port.read(cam::BR0_INFO);
+        const unsigned r0 = cam::info_row(info0);
+        EXPECT_EQ(r0, so_far + 2);  // the first row after the release
+        EXPECT_EQ(0, std::memcmp(b.driver.row_data(0), b.sent.rows[r0].bytes.data(), 1280));
+        EXPECT_EQ(0, std::memcmp(b.driver.row_data(1), b.sent.rows[1].bytes.data(), 1280));
+        EXPECT_EQ(cam::info_row(b.port.read(cam::BR1_INFO)), 1u);
+        // BR1 holds the older row.
+        EXPECT_TRUE(b.port.read(cam::STATUS) & cam::STATUS_OLDEST_BR1);
+        b.port.write(cam::STATUS, cam::STATUS_OVERRUN);
+        b.port.write(cam::OVERRUN_COUNT, 0);
+        EXPECT_FALSE(b.port.read(cam::STATUS) & cam::STATUS_OVERRUN);
+        EXPECT_EQ(b.port.read(cam::OVERRUN_COUNT), 0u);
+    });
+    // One warning when the flag rose, not one per dropped row.
+    EXPECT_EQ(hvp::testing::reports().size(), 1u);
+    EXPECT_TRUE(hvp::testing::reported("both row BRs full; dropped (overrun)"));
+    EXPECT_EQ(b.driver.overruns(), 0u);
+}
+
+TEST(camera_driver, capture_starts_at_the_vsync_after_enable) {
+    bench b("b", 3);
+    b.driver.on_row_ready([&](unsigned k, const hvp::camera_driver::row_info&) { b.driver.release(k); });
+    hvp::testing::run([&] {
+        wait(b.frame_time() / 2);
+        b.port.write(cam::CTRL, cam::CTRL_ENABLE);  // mid-frame: this frame's rows are not taken
+        EXPECT_FALSE(b.port.read(cam::STATUS) & cam::STATUS_CAPTURING);
+        wait(b.frame_time() / 2 + sc_time(1, SC_US));
+        EXPECT_TRUE(b.port.read(cam::STATUS) & cam::STATUS_CAPTURING);
+        EXPECT_EQ(b.port.read(cam::ROW_COUNT), 0u);
+        wait(b.frame_time() - sc_time(2, SC_US));  // just before the next VSYNC
+        EXPECT_EQ(b.port.read(cam::FRAME_COUNT), 1u);
+        EXPECT_EQ(b.port.read(cam::ROW_COUNT), 480u);
+        b.port.write(cam::CTRL, 0);
+        wait(b.frame_time());
+        EXPECT_EQ(b.port.read(cam::FRAME_COUNT), 1u);
+    });
+}
+
+TEST(camera_driver, releasing_an_empty_br_warns) {
+    bench b("b");
+    hvp::testing::expect_reports expect;
+    hvp::testing::run([&] { b.port.write(cam::RELEASE, 2); });
+    EXPECT_TRUE(hvp::testing::reported("release of BR1, which holds no row"));
+}
+
+}  // namespace

@@ -1,0 +1,188 @@
+// Frame sources: each kind gives the pictures it was made from, knows how many it
+// has, and refuses bad input (missing file, unreadable video, empty folder, zero
+// frames) and frames past its end with a message that names the problem.
+#include "frame_source.h"
+
+#include "imaging/scene.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using hvp::frame_source;
+using hvp::frame_source_error;
+
+namespace {
+
+// A fresh folder per test, removed afterwards.
+struct temp_dir {
+    fs::path path;
+    temp_dir() {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        path = fs::temp_directory_path() / ("hvp_frame_source_" + std::string(info->name()) + "_" +
+                                            std::to_string(::getpid()));
+        fs::remove_all(path);
+        fs::create_directories(path);
+    }
+    ~temp_dir() { fs::remove_all(path); }
+    std::string operator/(const std::string& f) const { return (path / f).string(); }
+};
+
+// Picture i of a test set: a flat colour that differs per picture, plus a mark.
+cv::Mat picture(int i, int w = 64, int h = 48) {
+    cv::Mat m(h, w, CV_8UC3, cv::Scalar(20 + 40 * i, 200 - 30 * i, 90 + 15 * i));
+    m.at<cv::Vec3b>(i % h, i % w) = cv::Vec3b(255, 255, 255);
+    return m;
+}
+
+bool same(const cv::Mat& a, const cv::Mat& b) {
+    return a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0;
+}
+
+// Expects `f` to throw frame_source_error whose message contains `text`.
+template <class F>
+void expect_error(F f, const std::string& text) {
+    try {
+        f();
+        ADD_FAILURE() << "no error; expected one containing \"" << text << "\"";
+    } catch (const frame_source_error& e) {
+        EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+    }
+}
+
+TEST(frame_source, picture_repeats_for_ever_and_limits_to_max_frames) {
+    temp_dir d;
+    cv::imwrite(d / "a.png", picture(1));
+    auto s = hvp::make_picture_source(d / "a.png");
+    EXPECT_EQ(s->frame_count(), frame_source::unlimited);
+    EXPECT_TRUE(same(s->frame(0), picture(1)));
+    EXPECT_TRUE(same(s->frame(123456), picture(1)));
+    auto three = hvp::make_picture_source(d / "a.png", 3);
+    EXPECT_EQ(three->frame_count(), 3u);
+    EXPECT_TRUE(same(three->frame(2), picture(1)));
+    expect_error([&] { three->frame(3); }, "frame 3 asked for, but it has only 3");
+}
+
+TEST(frame_source, numbered_sequence_from_one_or_zero_stops_at_the_first_gap) {
+    temp_dir d;
+    for (int i = 1; i <= 3; ++i) cv::imwrite(d / ("img_" + std::to_string(1000 + i).substr(1) + ".png"), picture(i));
+    cv::imwrite(d / "img_005.png", picture(5));  // after a gap: not part of the sequence
+    auto s = hvp::make_sequence_source(d / "img_%03d.png");
+    ASSERT_EQ(s->frame_count(), 3u);
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(same(s->frame(i), picture(i + 1))) << i;
+    expect_error([&] { s->frame(3); }, "only 3");
+
+    cv::imwrite(d / "img_000.png", picture(0));
+    auto z = hvp::make_sequence_source(d / "img_%03d.png");
+    ASSERT_EQ(z->frame_count(), 4u);
+    EXPECT_TRUE(same(z->frame(0), picture(0)));
+}
+
+TEST(frame_source, folder_gives_its_pictures_in_name_order) {
+    temp_dir d;
+    cv::imwrite(d / "c.png", picture(3));
+    cv::imwrite(d / "a.png", picture(1));
+    cv::imwrite(d / "b.bmp", picture(2));
+    std::ofstream(d / "notes.txt") << "not a picture";
+    auto s = hvp::make_folder_source(d.path.string());
+    ASSERT_EQ(s->frame_count(), 3u);
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(same(s->frame(i), picture(i + 1))) << i;
+    EXPECT_EQ(hvp::make_folder_source(d.path.string(), 2)->frame_count(), 2u);
+}
+
+TEST(frame_source, video_frames_in_order_and_its_length) {
+    temp_dir d;
+    const std::string path = d / "clip.avi";
+    {
+        // MJPEG in AVI: OpenCV's own encoder, present in every build.
+        cv::VideoWriter w(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, cv::Size(64, 48));
+        ASSERT_TRUE(w.isOpened());
+        for (int i = 0; i < 5; ++i) w.write(picture(i));
+    }
+    auto s = hvp::make_video_source(path);
+    ASSERT_EQ(s->frame_count(), 5u);
+    // MJPEG is lossy: each frame is near its flat colour, and nearer it than any other.
+    auto dist = [](const cv::Mat& a, const cv::Mat& b) { return cv::norm(a, b, cv::NORM_L1) / a.total(); };
+    for (int i : {0, 1, 2, 4, 3, 0}) {  // also backwards: decoded again from the start
+        const cv::Mat f = s->frame(i);
+        ASSERT_EQ(f.size(), cv::Size(64, 48));
+        EXPECT_LT(dist(f, picture(i)), 12.0) << i;
+        for (int j = 0; j < 5; ++j)
+            if (j != i) {
+                EXPECT_LT(dist(f, picture(i)), dist(f, picture(j))) << i << " vs " << j;
+            }
+    }
+    expect_error([&] { s->frame(5); }, "only 5");
+    EXPECT_EQ(hvp::make_video_source(path, 2)->frame_count(), 2u);
+}
+
+TEST(frame_source, scene_views_are_the_built_in_stereo_pair) {
+    const auto scene = imaging::make_stereo_scene(640, 480);
+    auto l = hvp::make_scene_source(hvp::stereo_view::left);
+    auto r = hvp::open_frame_source("scene:right");
+    EXPECT_EQ(l->frame_count(), frame_source::unlimited);
+    EXPECT_TRUE(same(l->frame(0), scene.left.bgr));
+    EXPECT_TRUE(same(r->frame(7), scene.right.bgr));
+    EXPECT_FALSE(same(l->frame(0), r->frame(0)));
+}
+
+TEST(frame_source, open_picks_the_kind_from_the_path) {
+    temp_dir d;
+    cv::imwrite(d / "p_1.png", picture(1));
+    cv::imwrite(d / "p_2.png", picture(2));
+    EXPECT_EQ(hvp::open_frame_source(d / "p_1.png")->describe(), "picture " + (d / "p_1.png"));
+    EXPECT_EQ(hvp::open_frame_source(d / "p_%d.png")->frame_count(), 2u);
+    EXPECT_EQ(hvp::open_frame_source(d.path.string())->frame_count(), 2u);
+    EXPECT_EQ(hvp::open_frame_source("scene")->describe(), "built-in scene (left view)");
+}
+
+TEST(frame_source, missing_files_are_named) {
+    temp_dir d;
+    expect_error([&] { hvp::make_picture_source(d / "none.png"); }, "none.png: no such file");
+    expect_error([&] { hvp::make_video_source(d / "none.avi"); }, "none.avi: no such file");
+    expect_error([&] { hvp::open_frame_source(d / "none.mp4"); }, "none.mp4: no such file");
+    expect_error([&] { hvp::make_sequence_source(d / "img_%04d.png"); }, "empty sequence");
+    expect_error([&] { hvp::make_folder_source(d / "nowhere"); }, "nowhere: no such folder");
+}
+
+TEST(frame_source, unreadable_files_are_named) {
+    temp_dir d;
+    std::ofstream(d / "junk.avi") << "this is not a video at all";
+    std::ofstream(d / "junk.png") << "nor a picture";
+    expect_error([&] { hvp::make_video_source(d / "junk.avi"); }, "junk.avi: not a video OpenCV can read");
+    expect_error([&] { hvp::make_picture_source(d / "junk.png"); }, "junk.png: not a picture");
+    // A folder whose first picture file is unreadable fails when made, not mid-run.
+    expect_error([&] { hvp::make_folder_source(d.path.string()); }, "junk.png: not a picture");
+    expect_error([&] { hvp::make_sequence_source(d / "img.png"); }, "needs exactly one %d");
+    expect_error([&] { hvp::make_sequence_source(d / "img_%d_%d.png"); }, "needs exactly one %d");
+}
+
+TEST(frame_source, empty_folder_is_refused) {
+    temp_dir d;
+    std::ofstream(d / "readme.txt") << "no pictures here";
+    expect_error([&] { hvp::make_folder_source(d.path.string()); }, "empty folder");
+    expect_error([&] { hvp::open_frame_source(d.path.string()); }, "empty folder");
+}
+
+TEST(frame_source, zero_frames_requested_is_refused_by_every_kind) {
+    temp_dir d;
+    cv::imwrite(d / "f_0.png", picture(0));
+    {
+        cv::VideoWriter w(d / "v.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, cv::Size(64, 48));
+        w.write(picture(0));
+    }
+    expect_error([&] { hvp::make_picture_source(d / "f_0.png", 0); }, "zero frames requested");
+    expect_error([&] { hvp::make_sequence_source(d / "f_%d.png", 0); }, "zero frames requested");
+    expect_error([&] { hvp::make_folder_source(d.path.string(), 0); }, "zero frames requested");
+    expect_error([&] { hvp::make_video_source(d / "v.avi", 0); }, "zero frames requested");
+    expect_error([&] { hvp::make_scene_source(hvp::stereo_view::left, 0); }, "zero frames requested");
+    expect_error([&] { hvp::make_memory_source({}); }, "zero frames requested");
+}
+
+}  // namespace

@@ -1,0 +1,208 @@
+// The SCCB/I2C master and the OV7720's register file, through the master's
+// registers only: probes, an absent address, exact bus times, misuse.
+#include "i2c_bus.h"
+#include "i2c_master.h"
+#include "ov7720.h"
+#include "ov7720_regs.h"
+#include "reg_port.h"
+#include "sc_testing.h"
+
+using namespace sc_core;
+using hvp::test::i2c_driver;
+namespace i2c = hvp::i2c_regs;
+namespace ov = hvp::ov7720_regs;
+
+namespace {
+
+struct null_sink : sc_module, hvp::dvp_if {
+    uint64_t rows = 0;
+    explicit null_sink(sc_module_name n) : sc_module(n) {}
+    void dvp_frame_start(uint64_t) override {}
+    void dvp_row_done(const hvp::dvp_row&) override { ++rows; }
+    void dvp_frame_end(uint64_t) override {}
+};
+
+struct bench : sc_module {
+    hvp::i2c_bus sccb{"sccb_left"};
+    hvp::i2c_master master{"master", sccb};
+    hvp::ov7720 sensor{"sensor", hvp::make_scene_source(hvp::stereo_view::left)};
+    null_sink sink{"sink"};
+    hvp::test::reg_port port{"port"};
+    i2c_driver drv{port, master};
+    explicit bench(sc_module_name n) : sc_module(n) {
+        port.out.bind(master.socket);
+        sensor.dvp.bind(sink);
+        sccb.attach(ov::sccb_address, sensor);
+    }
+};
+
+// SCL periods: START + address 10, a byte 9, STOP 1 (i2c_master_regs.h).
+sc_time bits(unsigned n, bool fast = false) { return sc_time(n * (fast ? 2500.0 : 10000.0), SC_NS); }
+
+TEST(sccb, probe_reads_the_ov7720_ids) {
+    bench b("b");
+    hvp::testing::run([&] {
+        b.drv.enable_irq();
+        EXPECT_EQ(b.drv.read_reg(ov::sccb_address, ov::PID), 0x77);
+        EXPECT_EQ(b.drv.read_reg(ov::sccb_address, ov::VER), 0x20);
+        EXPECT_EQ(b.drv.read_reg(ov::sccb_address, ov::MIDH), 0x7F);
+        EXPECT_EQ(b.drv.read_reg(ov::sccb_address, ov::MIDL), 0xA2);
+    });
+}
+
+TEST(sccb, absent_address_nacks_and_the_master_goes_on) {
+    bench b("b");
+    hvp::testing::run([&] {
+        b.drv.enable_irq();
+        const sc_time t0 = sc_time_stamp();
+        EXPECT_FALSE(b.drv.start(0x30, false));
+        EXPECT_EQ(sc_time_stamp() - t0, bits(10));  // the address byte's clocks still run
+        EXPECT_FALSE(b.drv.write_byte(0x12));        // nobody there: no ACK
+        b.drv.stop();
+        EXPECT_EQ(b.drv.read_reg(0x30, ov::PID), -1);
+        EXPECT_EQ(b.drv.read_reg(ov::sccb_address, ov::PID), 0x77);  // and the bus still works
+    });
+}
+
+TEST(sccb, command_times_follow_the_scl_rate) {
+    bench b("b");
+    hvp::testing::run([&] {
+        for (bool fast : {false, true}) {
+            b.drv.enable_irq(fast);
+            sc_time t = sc_time_stamp();
+            ASSERT_TRUE(b.drv.start(ov::sccb_address, false));
+            EXPECT_EQ(sc_time_stamp() - t, bits(1 + 9, fast));
+            t = sc_time_stamp();
+            ASSERT_TRUE(b.drv.write_byte(ov::COM7));
+            EXPECT_EQ(sc_time_stamp() - t, bits(9, fast));
+            t = sc_time_stamp();
+            b.drv.stop();
+            EXPECT_EQ(sc_time_stamp() - t, bits(1, fast));
+            // A whole register write: 1 + 9 + 9 + 9 + 1 = 29 periods (290 us / 72.5 us).
+            t = sc_time_stamp();
+            ASSERT_TRUE(b.drv.write_reg(ov::sccb_address, ov::COM7, ov::COM7_VGA_RGB555));
+            EXPECT_EQ(sc_time_stamp() - t, bits(29, fast));
+        }
+    });
+}
+
+TEST(sccb, master_is_busy_until_the_bus_time_is_over_then_raises_irq) {
+    bench b("b");
+    hvp::testing::run([&] {
+        b.drv.enable_irq();
+        b.port.write(i2c::ADDR, ov::sccb_address);
+        b.port.write(i2c::CMD, i2c::CMD_START);
+        EXPECT_EQ(b.port.read(i2c::STATUS) & (i2c::STATUS_BUSY | i2c::STATUS_DONE), i2c::STATUS_BUSY);
+        wait(bits(10) - sc_time(1, SC_NS));
+        EXPECT_TRUE(b.port.read(i2c::STATUS) & i2c::STATUS_BUSY);
+        EXPECT_FALSE(b.master.irq.read());
+        wait(sc_time(1, SC_NS));
+        wait(SC_ZERO_TIME);
+        wait(SC_ZERO_TIME);
+        EXPECT_EQ(b.port.read(i2c::STATUS) & (i2c::STATUS_BUSY | i2c::STATUS_DONE | i2c::STATUS_OWNED),
+                  i2c::STATUS_DONE | i2c::STATUS_OWNED);
+        EXPECT_TRUE(b.master.irq.read());
+        b.port.write(i2c::STATUS, i2c::STATUS_DONE);
+        wait(SC_ZERO_TIME);
+        wait(SC_ZERO_TIME);
+        EXPECT_FALSE(b.master.irq.read());
+    });
+}
+
+TEST(sccb, wrong_direction_and_misuse_are_flagged_and_warned) {
+    bench b("b");
+    hvp::testing::expect_reports expect;
+    hvp::testing::run([&] {
+        b.drv.enable_irq();
+        // A byte before any START.
+        EXPECT_TRUE(b.drv.command(i2c::CMD_WRITE) & i2c::STATUS_CMD_ERR);
+        // READ while addressed for write: nothing is clocked, DIR_ERR and NACK at once.
+        ASSERT_TRUE(b.drv.start(ov::sccb_address, false));
+        sc_time t = sc_time_stamp();
+        uint32_t s = b.drv.command(i2c::CMD_READ);
+        EXPECT_EQ(sc_time_stamp(), t);
+        EXPECT_TRUE(s & i2c::STATUS_DIR_ERR);
+        EXPECT_TRUE(s & i2c::STATUS_NACK);
+        b.drv.stop();
+        // WRITE while addressed for read.
+        ASSERT_TRUE(b.drv.start(ov::sccb_address, true));
+        EXPECT_TRUE(b.drv.command(i2c::CMD_WRITE) & i2c::STATUS_DIR_ERR);
+        b.drv.stop();
+        // A command while busy is ignored; the running one still finishes.
+        b.port.write(i2c::CMD, i2c::CMD_START);
+        b.port.write(i2c::CMD, i2c::CMD_STOP);
+        EXPECT_TRUE(b.port.read(i2c::STATUS) & i2c::STATUS_CMD_ERR);
+        wait(b.master.irq.posedge_event());
+        EXPECT_TRUE(b.port.read(i2c::STATUS) & i2c::STATUS_OWNED);
+        b.port.write(i2c::STATUS, i2c::STATUS_STICKY);
+        b.drv.stop();
+        EXPECT_TRUE(b.drv.command(7) & i2c::STATUS_CMD_ERR);
+    });
+    EXPECT_TRUE(hvp::testing::reported("byte command without a START"));
+    EXPECT_TRUE(hvp::testing::reported("READ while addressed for write"));
+    EXPECT_TRUE(hvp::testing::reported("WRITE while addressed for read"));
+    EXPECT_TRUE(hvp::testing::reported("while a transfer is busy"));
+    EXPECT_TRUE(hvp::testing::reported("unknown command 7"));
+    EXPECT_EQ(hvp::testing::reports().size(), 5u);
+}
+
+TEST(sccb, sensor_registers_written_and_read_back_reset_by_com7) {
+    bench b("b");
+    hvp::testing::run([&] {
+        b.drv.enable_irq(true);
+        EXPECT_EQ(b.drv.read_reg(ov::sccb_address, ov::COM7), 0x00);
+        EXPECT_EQ(b.drv.read_reg(ov::sccb_address, ov::CLKRC), 0x80);
+        EXPECT_EQ(b.drv.read_reg(ov::sccb_address, ov::COM4), 0x41);
+        ASSERT_TRUE(b.drv.write_reg(ov::sccb_address, ov::COM7, ov::COM7_VGA_RGB555));
+        ASSERT_TRUE(b.drv.write_reg(ov::sccb_address, ov::CLKRC, 0x81));
+        ASSERT_TRUE(b.drv.write_reg(ov::sccb_address, ov::COM3, ov::COM3_MIRROR));
+        EXPECT_EQ(b.drv.read_reg(ov::sccb_address, ov::COM7), 0x0A);
+        EXPECT_EQ(b.drv.read_reg(ov::sccb_address, ov::CLKRC), 0x81);
+        EXPECT_EQ(b.drv.read_reg(ov::sccb_address, ov::COM3), ov::COM3_MIRROR);
+        ASSERT_TRUE(b.drv.write_reg(ov::sccb_address, ov::COM7, ov::COM7_RESET));
+        EXPECT_EQ(b.drv.read_reg(ov::sccb_address, ov::COM7), 0x00);
+        EXPECT_EQ(b.drv.read_reg(ov::sccb_address, ov::CLKRC), 0x80);
+        EXPECT_EQ(b.drv.read_reg(ov::sccb_address, ov::COM3), ov::COM3_RESET);
+    });
+}
+
+TEST(sccb, unimplemented_register_keeps_its_reset_value_and_the_write_is_logged) {
+    bench b("b");
+    hvp::testing::run([&] {
+        b.drv.enable_irq(true);
+        EXPECT_EQ(b.drv.read_reg(ov::sccb_address, 0x13), 0x8F);  // COM8, not modelled
+        ASSERT_TRUE(b.drv.write_reg(ov::sccb_address, 0x13, 0x00));
+        EXPECT_EQ(b.drv.read_reg(ov::sccb_address, 0x13), 0x8F);
+    });
+    ASSERT_EQ(b.sensor.unimplemented_writes().size(), 1u);
+    EXPECT_EQ(b.sensor.unimplemented_writes()[0], std::make_pair(uint8_t(0x13), uint8_t(0x00)));
+}
+
+TEST(sccb, id_registers_are_read_only) {
+    bench b("b");
+    hvp::testing::expect_reports expect;
+    hvp::testing::run([&] {
+        b.drv.enable_irq(true);
+        ASSERT_TRUE(b.drv.write_reg(ov::sccb_address, ov::PID, 0x00));
+        EXPECT_EQ(b.drv.read_reg(ov::sccb_address, ov::PID), 0x77);
+    });
+    EXPECT_TRUE(hvp::testing::reported("read-only ID register"));
+}
+
+TEST(i2c_bus, attach_refuses_reserved_and_taken_addresses) {
+    struct dummy : hvp::i2c_device {
+        bool i2c_start(bool) override { return true; }
+        bool i2c_write(uint8_t) override { return true; }
+        uint8_t i2c_read(bool) override { return 0; }
+        void i2c_stop() override {}
+    } d1, d2;
+    hvp::i2c_bus bus("dvi");
+    bus.attach(0x76, d1);
+    EXPECT_THROW(bus.attach(0x76, d2), hvp::i2c_error);
+    EXPECT_THROW(bus.attach(0x00, d2), hvp::i2c_error);
+    EXPECT_THROW(bus.attach(0x78, d2), hvp::i2c_error);
+    EXPECT_EQ(bus.find(0x76), &d1);
+    EXPECT_EQ(bus.find(0x75), nullptr);
+}
+
+}  // namespace
