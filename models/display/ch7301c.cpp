@@ -1,0 +1,108 @@
+#include "ch7301c.h"
+#include "ch7301c_regs.h"
+
+#include "imaging/corners_io.h"
+#include "imaging/rgb555.h"
+
+#include <opencv2/highgui.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+namespace hvp {
+
+using namespace ch7301c_regs;
+
+namespace {
+const char* const msg = "hvp/ch7301c";
+
+std::string hex2(unsigned v) {
+    char b[8];
+    std::snprintf(b, sizeof b, "0x%02X", v & 0xFF);
+    return b;
+}
+}  // namespace
+
+ch7301c::ch7301c(sc_core::sc_module_name name, ch7301c_output output)
+    : sc_core::sc_module(name), output_(std::move(output)) {
+    // Reset: powered down, every other register 0 (so IDF 0 and the PLL unset).
+    regs_[PM] = PM_RESET;
+    regs_[VID] = VID_VALUE;
+    regs_[DID] = DID_VALUE;
+    if (!output_.dir.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(output_.dir, ec);
+        if (ec || !std::filesystem::is_directory(output_.dir))
+            throw std::runtime_error(output_.dir + ": output folder cannot be created (" + ec.message() + ")");
+    }
+}
+
+void ch7301c::write_register(uint8_t a, uint8_t v) {
+    if (a == VID || a == DID) {
+        SC_REPORT_WARNING(msg, (std::string(name()) + ": write " + hex2(v) + " to read-only ID register " + hex2(a) +
+                                ", ignored").c_str());
+        return;
+    }
+    regs_[a] = v;
+}
+
+std::string ch7301c::config_problem(uint32_t f) const {
+    const uint8_t pm = regs_[PM];
+    const std::string pm_is = "register 0x49 (PM) = " + hex2(pm) + ": ";
+    if (pm & PM_FULL_POWER_DOWN) return pm_is + "full power down (bit 0) is set";
+    if (!(pm & PM_DVI_POWER)) return pm_is + "DVI power (bit 7) is off";
+    if (!(pm & PM_DVI_LINK)) return pm_is + "DVI link (bit 6) is off";
+    if ((regs_[IDF] & IDF_MASK) != IDF_RGB24_12BIT_DDR)
+        return "register 0x1F (IDF) = " + hex2(regs_[IDF]) + ": input format " + std::to_string(regs_[IDF] & IDF_MASK) +
+               ", but the board's 12-bit bus carries IDF 0 (24-bit RGB on both clock edges)";
+    if (f == 0 || f > max_pixel_clock_hz)
+        return "pixel clock " + std::to_string(f) + " Hz is outside the CH7301C's range (up to 165 MHz)";
+    const pll_setting want = pll_for(f);
+    const std::string range = f <= pll_low_max_hz ? "up to 65 MHz" : "above 65 MHz";
+    const std::pair<uint8_t, uint8_t> pll[] = {{TPCP, want.tpcp}, {TPD, want.tpd}, {TPF, want.tpf}};
+    static const char* names[] = {"TPCP", "TPD", "TPF"};
+    for (int i = 0; i < 3; ++i)
+        if (regs_[pll[i].first] != pll[i].second)
+            return "register " + hex2(pll[i].first) + " (" + names[i] + ", DVI PLL) = " + hex2(regs_[pll[i].first]) +
+                   ", but a pixel clock of " + std::to_string(f) + " Hz (" + range + ") needs " + hex2(pll[i].second);
+    return "";
+}
+
+bool ch7301c::present(const harris::image555& picture, uint32_t pixel_clock_hz, uint32_t tag) {
+    const std::string problem = config_problem(pixel_clock_hz);
+    if (!problem.empty()) {
+        SC_REPORT_WARNING(msg, (std::string(name()) + ": no DVI output: " + problem).c_str());
+        return false;
+    }
+    last_ = imaging::to_bgr(picture);
+    std::string path;
+    if (!output_.dir.empty()) {
+        std::string file;
+        if (namer_) {
+            file = namer_(emitted_, tag);
+        } else {
+            char n[32];
+            std::snprintf(n, sizeof n, "_%04llu.png", static_cast<unsigned long long>(emitted_));
+            file = output_.prefix + n;
+        }
+        if (!file.empty()) {
+            path = (std::filesystem::path(output_.dir) / file).string();
+            try {
+                imaging::save_picture(path, last_);
+            } catch (const imaging::image_error& e) {
+                SC_REPORT_ERROR(msg, (std::string(name()) + ": " + e.what()).c_str());
+                path.clear();
+            }
+        }
+    }
+    if (output_.window) {
+        cv::imshow(name(), last_);
+        cv::waitKey(1);
+    }
+    if (on_frame_) on_frame_(frame{emitted_, tag, last_, path});
+    ++emitted_;
+    return true;
+}
+
+}  // namespace hvp

@@ -1,0 +1,154 @@
+#include "display_controller.h"
+#include "display_regs.h"
+
+#include <sstream>
+
+namespace hvp {
+
+using namespace display_regs;
+
+display_controller::display_controller(sc_core::sc_module_name name, ch7301c& encoder, sc_core::sc_time clock_period,
+                                       bool refresh_always)
+    : register_device(name, clock_period),
+      bus("bus"),
+      irq("irq"),
+      encoder_(encoder),
+      refresh_always_(refresh_always),
+      width_(default_width),
+      height_(default_height),
+      pixclk_khz_(default_pixclk_khz) {
+    set_msg_type("display_controller");
+    add_register("CTRL", CTRL, [this] { return ctrl_; }, [this](uint32_t v) {
+        ctrl_ = v & (CTRL_ENABLE | CTRL_IRQ_EN);
+        wake_ev_.notify(sc_core::SC_ZERO_TIME);
+        update_irq();
+    });
+    add_register("STATUS", STATUS, [this] { return status(); }, [this](uint32_t v) {
+        sticky_ &= ~(v & STATUS_STICKY);
+        update_irq();
+    });
+    // Mode registers are taken at the start of each refresh.
+    add_register("FB_ADDR", FB_ADDR, [this] { return fb_; }, [this](uint32_t v) { fb_ = v; });
+    add_register("WIDTH", WIDTH, [this] { return width_; }, [this](uint32_t v) { width_ = v; });
+    add_register("HEIGHT", HEIGHT, [this] { return height_; }, [this](uint32_t v) { height_ = v; });
+    add_register("PIXCLK_KHZ", PIXCLK_KHZ, [this] { return pixclk_khz_; }, [this](uint32_t v) { pixclk_khz_ = v; });
+    add_register("PRESENT", PRESENT, [this] { return tag_; }, [this](uint32_t v) {
+        if (pending_) {
+            SC_REPORT_WARNING(msg_type(), (std::string(this->name()) + ": PRESENT written before the previous one "
+                                                                 "reached a refresh; the newer tag replaces it")
+                                              .c_str());
+        }
+        tag_ = v;
+        pending_ = true;
+        wake_ev_.notify(sc_core::SC_ZERO_TIME);
+    });
+    add_status("PRESENTED_COUNT", PRESENTED_COUNT, [this] { return uint32_t(presented_); });
+    add_status("SCAN_COUNT", SCAN_COUNT, [this] { return uint32_t(scans_); });
+    SC_HAS_PROCESS(display_controller);
+    SC_THREAD(run);
+    SC_METHOD(drive_irq);
+    sensitive << irq_ev_;
+}
+
+uint32_t display_controller::status() const {
+    return sticky_ | (scanning_ ? STATUS_SCANNING : 0) | (pending_ || presenting_ ? STATUS_PENDING : 0);
+}
+
+sc_core::sc_time display_controller::pixel_time(uint64_t n, uint32_t pixclk_khz) {
+    // ps = n x 1e12 / (kHz x 1000): 40000 ps a pixel at 25 MHz, exact.
+    return sc_core::sc_time(double(n * 1000000000ull / pixclk_khz), sc_core::SC_PS);
+}
+
+const mode* display_controller::check_config() {
+    std::ostringstream m;
+    m << name() << ": ";
+    const mode* found = nullptr;
+    for (const auto& md : modes)
+        if (md.width == width_ && md.height == height_) found = &md;
+    if (!found)
+        m << "WIDTH x HEIGHT = " << width_ << "x" << height_ << " is not a mode the controller has (640x480, 800x600, 1024x768)";
+    else if (pixclk_khz_ == 0 || pixclk_khz_ > 165000)
+        m << "PIXCLK_KHZ = " << pixclk_khz_ << " is outside 1..165000";
+    else if (fb_ % 16 != 0)
+        m << "FB_ADDR = 0x" << std::hex << fb_ << " is not 16-byte aligned";
+    else
+        return found;
+    SC_REPORT_WARNING(msg_type(), (m.str() + "; scanning stopped (CTRL.ENABLE cleared)").c_str());
+    sticky_ |= STATUS_CONFIG_ERR;
+    ctrl_ &= ~CTRL_ENABLE;
+    if (pending_) sticky_ |= STATUS_REFUSED;  // the PRESENT is dropped, not kept for later
+    pending_ = false;
+    update_irq();
+    return nullptr;
+}
+
+bool display_controller::read_row(uint32_t y, uint32_t width, harris::image555& img) {
+    row_.resize(std::size_t(width) * 2);
+    tlm::tlm_generic_payload tx;
+    sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+    tx.set_command(tlm::TLM_READ_COMMAND);
+    tx.set_address(uint64_t(fb_) + uint64_t(y) * width * 2);
+    tx.set_data_ptr(row_.data());
+    tx.set_data_length(unsigned(row_.size()));
+    tx.set_streaming_width(unsigned(row_.size()));
+    tx.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    bus->b_transport(tx, delay);
+    if (tx.get_response_status() != tlm::TLM_OK_RESPONSE) {
+        std::ostringstream m;
+        m << name() << ": frame-buffer read of row " << y << " at 0x" << std::hex << tx.get_address()
+          << " failed: " << tx.get_response_string();
+        SC_REPORT_WARNING(msg_type(), m.str().c_str());
+        sticky_ |= STATUS_BUS_ERR;
+        update_irq();
+        return false;
+    }
+    if (delay > sc_core::SC_ZERO_TIME) wait(delay);
+    // 16-bit little-endian words; bit 15 is not a colour bit.
+    for (uint32_t x = 0; x < width; ++x) img.at(y, x) = uint16_t((row_[2 * x] | row_[2 * x + 1] << 8) & 0x7FFF);
+    return true;
+}
+
+void display_controller::run() {
+    for (;;) {
+        while (!(ctrl_ & CTRL_ENABLE) || (!refresh_always_ && !pending_)) wait(wake_ev_);
+        const mode* md = check_config();
+        if (!md) continue;
+        // A pending PRESENT is taken by this refresh; one written during it waits for the next.
+        const bool present = pending_;
+        presenting_ = present;
+        pending_ = false;
+        const uint32_t tag = tag_, w = md->width, h = md->height;
+        const uint64_t h_total = md->h_total, v_total = md->v_total;
+        const uint32_t khz = pixclk_khz_, pixel_hz = khz * 1000;
+        const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+        const sc_core::sc_time t_end = t0 + pixel_time(h_total * v_total, khz);
+        harris::image555 img(w, h);
+        bool ok = true;
+        scanning_ = true;
+        for (uint32_t y = 0; y < h && ok; ++y) {
+            const sc_core::sc_time t = t0 + pixel_time(y * h_total, khz);
+            if (t > sc_core::sc_time_stamp()) wait(t - sc_core::sc_time_stamp());
+            ok = read_row(y, w, img);
+        }
+        if (t_end > sc_core::sc_time_stamp()) wait(t_end - sc_core::sc_time_stamp());
+        scanning_ = false;
+        ++scans_;
+        if (present) {
+            presenting_ = false;
+            if (ok && encoder_.present(img, pixel_hz, tag)) {
+                ++presented_;
+                sticky_ |= STATUS_PRESENTED;
+            } else {
+                sticky_ |= STATUS_REFUSED;
+            }
+            update_irq();
+        }
+    }
+}
+
+void display_controller::drive_irq() {
+    irq.write((ctrl_ & CTRL_IRQ_EN) &&
+              (sticky_ & (STATUS_PRESENTED | STATUS_REFUSED | STATUS_CONFIG_ERR | STATUS_BUS_ERR)));
+}
+
+}  // namespace hvp
