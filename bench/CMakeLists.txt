@@ -1,3 +1,5 @@
 # Google Benchmark programs; each prints its figures and, where it has one, its target.
 add_executable(bench_core bench_core.cpp)
 target_link_libraries(bench_core PRIVATE harris_core hvp_imaging benchmark::benchmark)
+add_executable(bench_memory bench_memory.cpp)
+target_link_libraries(bench_memory PRIVATE hvp_memory hvp_bus benchmark::benchmark)

@@ -160,16 +160,25 @@ ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t le
                 cursor = ta;
             }
         }
-        const uint64_t cas = cursor;
-        if (block == addr / bb) r.first_cas = cas;
+        if (block == addr / bb) r.first_cas = cursor;
+        // The bursts after this one in the same row, same direction, before the refresh
+        // counter fires, are row hits issued back to back (CAS every BL/2): one step for
+        // the run instead of one iteration each.
+        const uint64_t row_last = (byte / ddr2_geometry::row_bytes + 1) * ddr2_geometry::row_bytes / bb - 1;
+        uint64_t run = std::min(last, row_last) - block;
+        if (run && policy_.refresh && c_.trefi)
+            run = std::min(run, next_refresh_ > cursor ? (next_refresh_ - cursor + half - 1) / half - 1 : 0);
+        const uint64_t cas = cursor + run * half;  // the run's last CAS
+        block += run;
+        stats_.row_hits += run;
         r.last_cas = cas;
         last_cas_ = cas;
         any_cas_ = true;
         last_write_ = write;
         b.last_use = ++use_counter_;
         b.earliest_pre = std::max(b.earliest_pre, cas + (write ? c_.wr_to_pre : c_.rd_to_pre));
-        ++stats_.bursts;
-        stats_.clocks.data += half;
+        stats_.bursts += run + 1;
+        stats_.clocks.data += (run + 1) * half;
         cursor = cas + half;
         free_at_ = cursor;
     }
