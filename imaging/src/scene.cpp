@@ -39,33 +39,68 @@ cv::Mat background(int w, int h) {
     return m;
 }
 
-scene_view render(int w, int h, int view) {
+// Grain in {-8, 0, +8} per channel, a pure function of a surface point: the same
+// point of a surface gets the same grain in both views.
+int grain(uint32_t surface, int x, int y, int channel) {
+    uint32_t v = surface * 0x9E3779B1u ^ uint32_t(x) * 0x85EBCA77u ^ uint32_t(y) * 0xC2B2AE3Du ^ uint32_t(channel) * 0x27D4EB2Fu;
+    v ^= v >> 15;
+    v *= 0x2C1B3C6Du;
+    v ^= v >> 12;
+    return 8 * (int(v % 3u) - 1);
+}
+
+void add_grain(cv::Vec3b& px, uint32_t surface, int x, int y) {
+    for (int ch = 0; ch < 3; ++ch) px[ch] = cv::saturate_cast<uchar>(px[ch] + grain(surface, x, y, ch));
+}
+
+scene_view render(int w, int h, int view, bool textured = false) {
     scene_view out;
     out.bgr = background(w, h);
+    if (textured)
+        for (int r = 0; r < h; ++r)
+            for (int c = 0; c < w; ++c) add_grain(out.bgr.at<cv::Vec3b>(r, c), 0, c, r);
     const double sx = w / 640.0, sy = h / 480.0;
     const auto& objs = objects();
     for (std::size_t i = 0; i < objs.size(); ++i) {
         const int shift = view == 0 ? 0 : -static_cast<int>(std::lround(objs[i].disparity * sx));
         std::vector<cv::Point> pts;
         for (const auto& p : objs[i].shape) pts.emplace_back(int(std::lround(p.x * sx)) + shift, int(std::lround(p.y * sy)));
-        cv::fillPoly(out.bgr, std::vector<std::vector<cv::Point>>{pts}, objs[i].bgr, cv::LINE_8);
+        if (!textured) {
+            cv::fillPoly(out.bgr, std::vector<std::vector<cv::Point>>{pts}, objs[i].bgr, cv::LINE_8);
+        } else {
+            // The same pixels the flat fill covers, each with the grain of its surface point.
+            cv::Mat mask = cv::Mat::zeros(h, w, CV_8U);
+            cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{pts}, cv::Scalar(255), cv::LINE_8);
+            const cv::Vec3b base(uchar(objs[i].bgr[0]), uchar(objs[i].bgr[1]), uchar(objs[i].bgr[2]));
+            for (int r = 0; r < h; ++r)
+                for (int c = 0; c < w; ++c)
+                    if (mask.at<uchar>(r, c)) {
+                        cv::Vec3b px = base;
+                        add_grain(px, uint32_t(i + 1), c - shift, r);
+                        out.bgr.at<cv::Vec3b>(r, c) = px;
+                    }
+        }
         for (const auto& p : pts)
             if (p.x >= 0 && p.x < w && p.y >= 0 && p.y < h) out.corners.push_back({p.y, p.x, int(i)});
     }
     return out;
 }
 
+stereo_scene make_stereo(int width, int height, bool textured) {
+    stereo_scene s;
+    s.left = render(width, height, 0, textured);
+    s.right = render(width, height, 1, textured);
+    for (const auto& o : objects()) s.disparity.push_back(int(std::lround(o.disparity * width / 640.0)));
+    return s;
+}
+
 }  // namespace
 
 scene_view make_scene(int width, int height) { return render(width, height, 0); }
 
-stereo_scene make_stereo_scene(int width, int height) {
-    stereo_scene s;
-    s.left = render(width, height, 0);
-    s.right = render(width, height, 1);
-    for (const auto& o : objects()) s.disparity.push_back(int(std::lround(o.disparity * width / 640.0)));
-    return s;
-}
+stereo_scene make_stereo_scene(int width, int height) { return make_stereo(width, height, false); }
+
+stereo_scene make_textured_stereo_scene(int width, int height) { return make_stereo(width, height, true); }
 
 scene_view make_checkerboard(int width, int height, int cell, int offset) {
     scene_view out;

@@ -5,8 +5,8 @@
 // The BRs are hvp::block_ram: port A is the camera side (16-bit pixels), written
 // by this model through its own initiator sockets, one transaction per row; port
 // B (`width_b_bits`, 128 by default like the MIG's user word) is for the
-// controller's datapath: map br(k).port_b on a bus (it must be bound, like any
-// TLM target socket), or read row_data(k) directly. Either way the row is taken
+// controller's datapath: map br(k).port_b on a bus, or leave it unbound and read
+// row_data(k) directly. Either way the row is taken
 // by release(k) or the RELEASE register.
 #pragma once
 

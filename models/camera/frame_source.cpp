@@ -190,7 +190,7 @@ std::unique_ptr<frame_source> make_video_source(const std::string& path, uint64_
 }
 
 std::unique_ptr<frame_source> make_scene_source(stereo_view view, uint64_t max_frames) {
-    const auto scene = imaging::make_stereo_scene(640, 480);
+    const auto scene = imaging::make_textured_stereo_scene(640, 480);
     const bool left = view == stereo_view::left;
     return std::make_unique<still_source>(left ? scene.left.bgr : scene.right.bgr,
                                           left ? "built-in scene (left view)" : "built-in scene (right view)",

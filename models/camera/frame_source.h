@@ -53,8 +53,9 @@ std::unique_ptr<frame_source> make_sequence_source(const std::string& pattern, u
 std::unique_ptr<frame_source> make_folder_source(const std::string& dir, uint64_t max_frames = all_frames);
 // A video file read through cv::VideoCapture, frame by frame.
 std::unique_ptr<frame_source> make_video_source(const std::string& path, uint64_t max_frames = all_frames);
-// The built-in synthetic stereo scene (imaging::make_stereo_scene), one view;
-// the platform's default input: the left sensor shows the left view.
+// The built-in synthetic stereo scene, textured (imaging::make_textured_stereo_scene:
+// the corners of make_stereo_scene, a grain for stereo matching), one view; the
+// platform's default input: the left sensor shows the left view.
 enum class stereo_view { left, right };
 std::unique_ptr<frame_source> make_scene_source(stereo_view view, uint64_t max_frames = all_frames);
 // A source of given pictures (tests, tools that build frames in memory).

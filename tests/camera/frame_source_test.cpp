@@ -3,6 +3,7 @@
 // frames) and frames past its end with a message that names the problem.
 #include "frame_source.h"
 
+#include "imaging/rgb555.h"
 #include "imaging/scene.h"
 
 #include <gtest/gtest.h>
@@ -122,14 +123,56 @@ TEST(frame_source, video_frames_in_order_and_its_length) {
     EXPECT_EQ(hvp::make_video_source(path, 2)->frame_count(), 2u);
 }
 
-TEST(frame_source, scene_views_are_the_built_in_stereo_pair) {
-    const auto scene = imaging::make_stereo_scene(640, 480);
+TEST(frame_source, scene_views_are_the_built_in_textured_stereo_pair) {
+    const auto scene = imaging::make_textured_stereo_scene(640, 480);
     auto l = hvp::make_scene_source(hvp::stereo_view::left);
     auto r = hvp::open_frame_source("scene:right");
     EXPECT_EQ(l->frame_count(), frame_source::unlimited);
     EXPECT_TRUE(same(l->frame(0), scene.left.bgr));
     EXPECT_TRUE(same(r->frame(7), scene.right.bgr));
     EXPECT_FALSE(same(l->frame(0), r->frame(0)));
+}
+
+// The texture moves with each object by its disparity, and stays below the Harris
+// threshold: every known corner is found within a pixel, hardly anything else.
+TEST(textured_scene, grain_follows_the_disparity_and_the_corners_stay_known) {
+    const auto flat = imaging::make_stereo_scene(640, 480);
+    const auto tex = imaging::make_textured_stereo_scene(640, 480);
+    ASSERT_EQ(tex.disparity, flat.disparity);
+    EXPECT_FALSE(same(tex.left.bgr, flat.left.bgr));
+    EXPECT_TRUE(same(imaging::make_scene().bgr, flat.left.bgr));  // the flat scene is unchanged
+    // Every object's pixels, seen by the right camera d columns to the left.
+    const cv::Rect boxes[] = {{60, 60, 120, 100}, {260, 80, 120, 120}, {490, 80, 40, 40}, {90, 280, 140, 140},
+                              {440, 300, 140, 120}};
+    for (int i = 0; i < 5; ++i) {
+        const cv::Rect inner(boxes[i].x + 2, boxes[i].y + 2, boxes[i].width - 4, boxes[i].height - 4);
+        const int d = tex.disparity[i];
+        EXPECT_TRUE(same(tex.left.bgr(inner), tex.right.bgr(inner - cv::Point(d, 0)))) << "object " << i;
+        EXPECT_FALSE(same(tex.left.bgr(inner), tex.right.bgr(inner))) << "object " << i;
+    }
+    // Grain of exactly one RGB555 step: c8 >> 3 differs by at most 1 from the flat scene.
+    cv::Mat diff;
+    cv::absdiff(tex.left.bgr, flat.left.bgr, diff);
+    double most = 0;
+    cv::minMaxLoc(diff.reshape(1), nullptr, &most);
+    EXPECT_EQ(most, 8.0);
+    for (const auto* view : {&tex.left, &tex.right}) {
+        const auto flat_view = view == &tex.left ? flat.left : flat.right;
+        ASSERT_EQ(view->corners.size(), flat_view.corners.size());
+        const auto found = harris::detect_corners(imaging::to_rgb555(view->bgr), {}).corners;
+        int spurious = 0;
+        for (const auto& t : view->corners) {
+            bool hit = false;
+            for (const auto& f : found) hit |= std::max(std::abs(f.row - t.row), std::abs(f.col - t.col)) <= 1;
+            EXPECT_TRUE(hit) << "corner " << t.row << "," << t.col;
+        }
+        for (const auto& f : found) {
+            bool near = false;
+            for (const auto& t : view->corners) near |= std::max(std::abs(f.row - t.row), std::abs(f.col - t.col)) <= 1;
+            spurious += !near;
+        }
+        EXPECT_LE(spurious, 2);
+    }
 }
 
 TEST(frame_source, open_picks_the_kind_from_the_path) {

@@ -31,6 +31,14 @@ scene_view make_scene(int width = 640, int height = 480);
 // Both views; objects nearer the cameras have larger disparities.
 stereo_scene make_stereo_scene(int width = 640, int height = 480);
 
+// The same scene with texture, for stereo matching: a fine deterministic grain of
+// one RGB555 step (8 levels of 8 bits) on every surface. An object's grain moves
+// with it, so the right view shows it shifted by exactly the object's disparity;
+// the background's is fixed (it is at infinity). The grain is far below the
+// Harris threshold, so the corners (and the lists) are those of make_stereo_scene.
+// The camera models' built-in input.
+stereo_scene make_textured_stereo_scene(int width = 640, int height = 480);
+
 // A chessboard of `squares` x `squares` cells of `cell` pixels, offset by `margin`
 // from the top-left of a width x height grey picture; its inner corners are the
 // points where four cells meet (row, col of the first pixel below-right of the point).
