@@ -274,6 +274,33 @@ TEST(ddr2, two_banks_interleaved_keep_both_rows_open_one_bank_ping_pong_pays_trc
     });
 }
 
+TEST(ddr2, burst_length_eight_moves_64_bytes_a_cas_in_four_clocks) {
+    hvp::ddr2_config cfg;
+    cfg.burst_length = 8;
+    bench b("b", cfg);
+    hvp::testing::run([&] {
+        EXPECT_EQ(b.rd(0, 128), tRCD + 4 /* BL8 / 2 */ + CL + 4);  // two bursts, CAS 4 apart
+        EXPECT_EQ(b.mem.stats().bursts, 2u);
+    });
+}
+
+TEST(ddr2, with_one_open_row_allowed_the_least_recently_used_bank_is_closed) {
+    hvp::ddr2_config cfg;
+    cfg.policy.max_open_rows = 1;
+    bench b("b", cfg);
+    hvp::testing::run([&] {
+        b.rd(0, 32);
+        EXPECT_TRUE(b.mem.engine().row_open(0));
+        b.rd(BANK1, 32, 20);
+        EXPECT_FALSE(b.mem.engine().row_open(0));
+        EXPECT_TRUE(b.mem.engine().row_open(1));
+        EXPECT_EQ(b.mem.stats().precharges, 1u);
+        // Back to bank 0: its row was closed, so this is an activate, not a hit.
+        EXPECT_EQ(b.rd(32, 32, 40), 40 + tRCD + CL + HALF);
+        EXPECT_EQ(b.mem.stats().row_hits, 0u);
+    });
+}
+
 TEST(ddr2, statistics_reset_and_print_as_json) {
     bench b("b");
     hvp::testing::run([&] {
