@@ -1,6 +1,7 @@
 #include "ddr2.h"
 
 #include "memory_access.h"
+#include "paced_transfer.h"
 
 #include <algorithm>
 #include <cstring>
@@ -54,6 +55,17 @@ void ddr2_store::copy(tlm::tlm_generic_payload& tx, uint64_t addr) {
     tx.set_response_status(tlm::TLM_OK_RESPONSE);
 }
 
+ddr2_engine::pacing pacing_of(const tlm::tlm_generic_payload& tx, const ddr2& mem, const sc_core::sc_time& arrival_time,
+                              uint64_t extra_clocks, uint64_t min_clock, std::vector<uint64_t>& buf) {
+    paced_transfer* pace = nullptr;
+    tx.get_extension(pace);
+    if (!pace || pace->ready.empty()) return {};
+    buf.resize(pace->ready.size());
+    for (size_t k = 0; k < buf.size(); ++k)
+        buf[k] = std::max(min_clock, mem.clock_at_or_after(arrival_time + pace->ready[k]) + extra_clocks);
+    return {buf.data(), buf.size(), pace->burst_bytes};
+}
+
 void grant_ddr2_page(ddr2_store& store, uint64_t addr, const ddr2_clocks& c,
                      const sc_core::sc_time& clock, tlm::tlm_dmi& dmi) {
     const uint64_t start = addr / ddr2_store::page_bytes * ddr2_store::page_bytes;
@@ -101,7 +113,7 @@ void ddr2::b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& delay) {
     if (!check_memory_access(tx, store_.size(), msg_type, name(), false)) return;
     const sc_core::sc_time now = sc_core::sc_time_stamp();
     const auto r = engine_.transfer(tx.is_write(), tx.get_address(), tx.get_data_length(),
-                                    clock_at_or_after(now + delay));
+                                    clock_at_or_after(now + delay), pacing_of(tx, *this, now + delay, 0, 0, ready_));
     store_.copy(tx, tx.get_address());
     delay = time_of(r.done) - now;
     tx.set_dmi_allowed(true);

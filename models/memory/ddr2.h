@@ -11,7 +11,8 @@
 //
 // Timing over the socket: the transfer's command reaches the memory at sc_time_stamp() +
 // the incoming delay (temporal decoupling); the returned delay is the time until the last
-// data beat of the transfer is on the bus. DMI: one 8 KB row per grant, with the latency of
+// data beat of the transfer is on the bus. A paced_transfer extension (burst k offered no
+// earlier than its ready time) is honoured, as by the MIG. DMI: one 8 KB row per grant, with the latency of
 // a row hit (CL + BL/2 reading, WL + BL/2 writing); DMI accesses bypass the bank state.
 #pragma once
 
@@ -89,9 +90,16 @@ private:
 
     const ddr2_grade* grade_;
     sc_core::sc_time clock_;
+    std::vector<uint64_t> ready_;  // pacing clocks of the transfer in progress
     ddr2_engine engine_;
     ddr2_store store_;
 };
+
+// The paced_transfer extension of `tx` (models/common/paced_transfer.h), if any, as engine
+// pacing: granule k ready at clock_at_or_after(arrival_time + ready[k]) + extra_clocks, no
+// earlier than min_clock. `buf` holds the clocks (kept by the caller to avoid allocating).
+ddr2_engine::pacing pacing_of(const tlm::tlm_generic_payload& tx, const ddr2& mem, const sc_core::sc_time& arrival_time,
+                              uint64_t extra_clocks, uint64_t min_clock, std::vector<uint64_t>& buf);
 
 // Grants one 8 KB page of `store` holding `addr` (allocating it), read/write, with the
 // row-hit latencies of `clocks` at `clock`. Shared by the DDR2 and MIG sockets.

@@ -23,6 +23,7 @@ void ddr2_stats::for_each(const std::function<void(const char*, double)>& fn) co
     fn("refresh_clocks", double(clocks.refresh));
     fn("turnaround_clocks", double(clocks.turnaround));
     fn("queue_clocks", double(clocks.queue));
+    fn("pacing_clocks", double(clocks.pacing));
     fn("latency_clocks", double(clocks.latency));
     fn("efficiency", efficiency());
 }
@@ -108,7 +109,8 @@ uint64_t ddr2_engine::activate_time(unsigned bank, uint64_t ready) {
     return act;
 }
 
-ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t len, uint64_t arrival) {
+ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t len, uint64_t arrival,
+                                          const pacing& pace) {
     result r;
     if (len == 0) return r;
     const uint64_t bb = burst_bytes();
@@ -120,6 +122,18 @@ ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t le
     for (uint64_t block = addr / bb, last = (addr + len - 1) / bb; block <= last; ++block) {
         const uint64_t byte = block * bb;
         const unsigned bank = ddr2_geometry::bank(byte), row = ddr2_geometry::row(byte);
+
+        if (pace.ready && pace.granule_bytes) {
+            // The burst carries the transfer's bytes [lo, hi); it waits for the latest of them.
+            const uint64_t lo = std::max(byte, addr) - addr, hi = std::min(byte + bb, addr + len) - addr;
+            uint64_t ready = 0;
+            for (uint64_t g = lo / pace.granule_bytes; g <= (hi - 1) / pace.granule_bytes && g < pace.count; ++g)
+                ready = std::max(ready, pace.ready[g]);
+            if (ready > cursor) {
+                stats_.clocks.pacing += ready - cursor;
+                cursor = ready;
+            }
+        }
 
         // Refresh first: the counter may have fallen due while the last burst ran.
         const uint64_t after_refresh = refresh_until(cursor);
@@ -165,7 +179,7 @@ ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t le
         // counter fires, are row hits issued back to back (CAS every BL/2): one step for
         // the run instead of one iteration each.
         const uint64_t row_last = (byte / ddr2_geometry::row_bytes + 1) * ddr2_geometry::row_bytes / bb - 1;
-        uint64_t run = std::min(last, row_last) - block;
+        uint64_t run = pace.ready ? 0 : std::min(last, row_last) - block;  // paced: burst by burst
         if (run && policy_.refresh && c_.trefi)
             run = std::min(run, next_refresh_ > cursor ? (next_refresh_ - cursor + half - 1) / half - 1 : 0);
         const uint64_t cas = cursor + run * half;  // the run's last CAS

@@ -44,8 +44,9 @@ struct ddr2_clock_split {
     uint64_t refresh = 0;     // waiting for precharge-all + AUTO REFRESH
     uint64_t turnaround = 0;  // read-to-write and write-to-read gaps
     uint64_t queue = 0;       // waiting for the previous transfer to finish issuing
+    uint64_t pacing = 0;      // waiting for the initiator to offer a paced burst's data
     uint64_t latency = 0;     // CAS / write latency of the last burst (pipeline fill)
-    uint64_t total() const { return data + row + refresh + turnaround + queue + latency; }
+    uint64_t total() const { return data + row + refresh + turnaround + queue + pacing + latency; }
 };
 
 struct ddr2_stats {
@@ -82,9 +83,21 @@ public:
 
     ddr2_engine(const ddr2_clocks& clocks, ddr2_policy policy = {}, uint64_t origin = 0);
 
+    // Paced transfers: granule k (bytes [k * granule_bytes, (k + 1) * granule_bytes) of the
+    // transfer's data) is offered no earlier than clock ready[k]; a burst waits for every
+    // granule it carries. Granules past the end of `ready` are ready at once.
+    struct pacing {
+        const uint64_t* ready = nullptr;
+        size_t count = 0;
+        unsigned granule_bytes = 32;
+    };
+
     // A read or write of `len` bytes at byte `addr` whose command reaches the controller at
     // clock `arrival`. Bursts are aligned: every 32-byte (BL4) block the range touches is one.
-    result transfer(bool write, uint64_t addr, uint64_t len, uint64_t arrival);
+    result transfer(bool write, uint64_t addr, uint64_t len, uint64_t arrival, const pacing& pace);
+    result transfer(bool write, uint64_t addr, uint64_t len, uint64_t arrival) {
+        return transfer(write, addr, len, arrival, pacing());
+    }
 
     const ddr2_clocks& clocks() const { return c_; }
     const ddr2_policy& policy() const { return policy_; }

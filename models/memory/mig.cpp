@@ -63,7 +63,8 @@ void mig::b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& delay) {
     if (!check_memory_access(tx, memory_.store().size(), msg_type, name(), false)) return;
     const sc_core::sc_time now = sc_core::sc_time_stamp();
     const uint64_t arrival = ready_clock(memory_.clock_at_or_after(now + delay) + cfg_.cmd_latency);
-    const auto r = memory_.engine().transfer(tx.is_write(), tx.get_address(), tx.get_data_length(), arrival);
+    const auto pace = pacing_of(tx, memory_, now + delay, cfg_.cmd_latency, arrival, ready_);
+    const auto r = memory_.engine().transfer(tx.is_write(), tx.get_address(), tx.get_data_length(), arrival, pace);
     memory_.store().copy(tx, tx.get_address());
     const uint64_t done = r.done + (tx.is_read() ? cfg_.read_latency : 0);
     delay = memory_.time_of(done) - now;

@@ -9,7 +9,8 @@
 //    previous transfer is still issuing it waits (statistics: queue); refresh falls due
 //    from absolute time; the returned delay runs to the last data word delivered (read,
 //    + read_latency) or taken by the memory (write). Before phy_init_done a command
-//    waits for it.
+//    waits for it. A paced_transfer extension (models/common/paced_transfer.h) holds
+//    burst k back until its ready time: an output buffer's row written as one call.
 //  - The user interface (UI) the paper's controller sees, for tests and for an accurate
 //    mode: an address/command FIFO (app_af: command 000 write, 001 read, address in
 //    64-bit columns), a write-data FIFO of 128-bit words with 16-bit byte masks (app_wdf,
@@ -149,6 +150,7 @@ private:
     sc_core::sc_event_queue rd_valid_{"rd_valid"};
     sc_core::sc_event pushed_, space_;
     mig_stats stats_;
+    std::vector<uint64_t> ready_;  // pacing clocks of the transfer in progress
 };
 
 }  // namespace hvp

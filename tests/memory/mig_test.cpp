@@ -8,6 +8,7 @@
 // tRCD 2, tRP 2, tRFC 11, tREFI 780; the MIG's tWTR = floor(10/10)+1 = 2.
 #include "bus.h"
 #include "mig.h"
+#include "paced_transfer.h"
 #include "sc_testing.h"
 #include "tlm_bench.h"
 
@@ -151,6 +152,32 @@ TEST(mig, refresh_falls_due_from_absolute_time) {
         EXPECT_EQ(b.mig.memory_stats().refreshes, 4u);
         const uint64_t busy_until = 200 + tRCD + HALF;  // the last READ's slot ends there
         EXPECT_EQ(b.rd(ROW1 * 2 + 32, 32), busy_until + CL + HALF);
+    });
+}
+
+TEST(mig, a_paced_write_issues_each_burst_no_earlier_than_its_data_is_offered) {
+    board b("b");
+    hvp::testing::run([&] {
+        // Four bursts offered at 0, 10, 20, 30 clocks after arrival (a filling data buffer).
+        // ACT 0, WRITE 2 (tRCD); then each WRITE waits for its data: 10, 20, 30.
+        hvp::paced_transfer pace;
+        for (int k = 0; k < 4; ++k) pace.ready.push_back(clk * (10.0 * k));
+        std::vector<uint8_t> v(128, 1);
+        tlm::tlm_generic_payload tx;
+        sc_time d = SC_ZERO_TIME;
+        tx.set_command(tlm::TLM_WRITE_COMMAND);
+        tx.set_address(0);
+        tx.set_data_ptr(v.data());
+        tx.set_data_length(128);
+        tx.set_streaming_width(128);
+        tx.set_extension(&pace);
+        b.cpu.out->b_transport(tx, d);
+        tx.clear_extension(&pace);
+        EXPECT_EQ(tx.get_response_status(), tlm::TLM_OK_RESPONSE);
+        EXPECT_EQ(d, clk * double(30 + WL + HALF));
+        const auto& c = b.mig.memory_stats().clocks;
+        EXPECT_EQ(c.pacing, (10 - (tRCD + HALF)) + (20 - 12) + (30 - 22));
+        EXPECT_EQ(c.total(), 30 + WL + HALF);
     });
 }
 
