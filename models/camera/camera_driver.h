@@ -40,7 +40,8 @@ public:
     const uint8_t* row_data(unsigned k) const { return br(k).data(); }
     row_info info(unsigned k) const { return info_[k & 1]; }
     void release(unsigned k);
-    // Called (in the sensor's process) when a BR has just been filled.
+    // Called when a BR has just been filled, inside the sensor's process: it must
+    // not wait (notify an event of your own instead), or the sensor stalls.
     void on_row_ready(row_ready_fn fn) { row_ready_ = std::move(fn); }
 
     uint32_t status() const;

@@ -189,6 +189,35 @@ TEST(sccb, id_registers_are_read_only) {
     EXPECT_TRUE(hvp::testing::reported("read-only ID register"));
 }
 
+TEST(sccb, two_sensors_at_the_same_address_on_their_own_buses) {
+    struct two : sc_module {
+        hvp::i2c_bus left_bus{"sccb_left"}, right_bus{"sccb_right"};
+        hvp::i2c_master left_master{"left_master", left_bus}, right_master{"right_master", right_bus};
+        hvp::ov7720 left{"left", hvp::make_scene_source(hvp::stereo_view::left)};
+        hvp::ov7720 right{"right", hvp::make_scene_source(hvp::stereo_view::right)};
+        null_sink ls{"ls"}, rs{"rs"};
+        hvp::test::reg_port lp{"lp"}, rp{"rp"};
+        two(sc_module_name n) : sc_module(n) {
+            lp.out.bind(left_master.socket);
+            rp.out.bind(right_master.socket);
+            left.dvp.bind(ls);
+            right.dvp.bind(rs);
+            left_bus.attach(ov::sccb_address, left);
+            right_bus.attach(ov::sccb_address, right);
+        }
+    } b("b");
+    hvp::testing::run([&] {
+        i2c_driver l{b.lp, b.left_master}, r{b.rp, b.right_master};
+        l.enable_irq(true);
+        r.enable_irq(true);
+        ASSERT_TRUE(l.write_reg(ov::sccb_address, ov::CLKRC, 0x83));
+        EXPECT_EQ(l.read_reg(ov::sccb_address, ov::CLKRC), 0x83);
+        EXPECT_EQ(r.read_reg(ov::sccb_address, ov::CLKRC), 0x80);
+    });
+    EXPECT_EQ(b.left.read_register(ov::CLKRC), 0x83);
+    EXPECT_EQ(b.right.read_register(ov::CLKRC), 0x80);
+}
+
 TEST(i2c_bus, attach_refuses_reserved_and_taken_addresses) {
     struct dummy : hvp::i2c_device {
         bool i2c_start(bool) override { return true; }
