@@ -1,1 +1,2 @@
 add_subdirectory(harris-ref)
+add_subdirectory(harris-vp)

@@ -436,6 +436,7 @@ void harris_accel::thread() {
             std::vector<uint8_t> zero(coord_entries * 4, 0);
             coord_[j.image]->write(0, zero.data(), zero.size());
         }
+        if (phase_start_) phase_start_(j.phase, j.image);
         const bool ok = arch_ == accel_arch::shared ? run_shared(j, st) : run_dedicated(j, st);
         if (ok) wait(clock_cycles(st.cycles));
         last_ = st;

@@ -64,6 +64,8 @@ public:
 
     // Called when a phase finishes (in the model's thread, at the time it finishes).
     void on_phase_done(std::function<void(const phase_stats&)> fn) { phase_done_ = std::move(fn); }
+    // Called when a phase starts (phase, image), before its first transfer.
+    void on_phase_start(std::function<void(uint32_t, uint32_t)> fn) { phase_start_ = std::move(fn); }
     const phase_stats& last_stats() const { return last_; }
 
     // Valid with PHASE_ALL: the dedicated architecture runs the three modules at once.
@@ -93,12 +95,12 @@ private:
     std::vector<std::unique_ptr<block_ram>> feeding_;
     std::unique_ptr<block_ram> coord_[2];
     std::function<void(const phase_stats&)> phase_done_;
+    std::function<void(uint32_t, uint32_t)> phase_start_;
     phase_stats last_;
     sc_core::sc_event start_ev_, irq_ev_;
     job pending_{};
     uint32_t ctrl_ = 0, status_ = 0, error_ = 0;
     uint32_t base_ = 0, stride_ = layout::ddr2_row_bytes, width_ = 640, height_ = 480, threshold_ = 1024;
-    sc_core::sc_time phase_start_;
 };
 
 }  // namespace hvp

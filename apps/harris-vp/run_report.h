@@ -1,0 +1,62 @@
+// What harris-vp reports: the clocks of each phase split by mechanism, the DDR2's
+// statistics, the corners. Figures are per stereo frame (the mean over frames).
+#pragma once
+
+#include "harris_accel.h"
+#include "hvp/fw/harris_job.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace hvp {
+
+class run_report {
+public:
+    using counters = std::map<std::string, double>;
+
+    run_report(double clock_mhz, accel_arch arch, unsigned width, unsigned height)
+        : clock_mhz_(clock_mhz), arch_(arch), width_(width), height_(height) {}
+
+    // Called by the board's hooks, in simulation order.
+    void phase_started(uint64_t clock, const counters& ddr2_now);
+    void phase_done(const phase_stats& st, uint64_t clock, const counters& ddr2_now);
+    void frame_done(const fw::frame_result& r);
+    void set_totals(const counters& ddr2_whole_run, double wall_seconds, uint64_t sim_clocks);
+
+    std::string json() const;
+    std::string table() const;
+
+    double total_cycles() const;  // mean per stereo frame, first phase start to last phase end
+
+private:
+    struct phase_run {
+        phase_stats st;
+        uint64_t start = 0, end = 0;
+        counters ddr2;  // the DDR2's counters during the phase
+    };
+    struct frame_runs {
+        std::vector<phase_run> phases;
+        fw::frame_result corners;
+    };
+    // Sum over the frames' runs of one phase kind (0 SOGP, 1 CM, 2 NMS, 3 all), / frames.
+    struct phase_sum {
+        double cycles = 0, pixels = 0, drain = 0, initial_fill = 0, fill_wait = 0, mem_stall = 0, final_writes = 0;
+        counters ddr2;
+    };
+    phase_sum sum_phase(uint32_t phase) const;
+    unsigned frames() const { return unsigned(frames_.size()); }
+
+    double clock_mhz_;
+    accel_arch arch_;
+    unsigned width_, height_;
+    std::vector<frame_runs> frames_;
+    frame_runs current_;
+    uint64_t pending_start_ = 0;
+    counters pending_ddr2_;
+    counters ddr2_total_;
+    double wall_seconds_ = 0;
+    uint64_t sim_clocks_ = 0;
+};
+
+}  // namespace hvp

@@ -1,0 +1,33 @@
+// The firmware's only way to the hardware: register reads and writes, block
+// transfers, interrupt waits and time. On the virtual board every call is a bus
+// transaction or a wait of the controller model's thread (platform/controller.h);
+// a test may give the firmware a HAL of its own.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace hvp::fw {
+
+class hal {
+public:
+    virtual ~hal() = default;
+    virtual uint32_t read32(uint32_t addr) = 0;
+    virtual void write32(uint32_t addr, uint32_t value) = 0;
+    virtual void read_block(uint32_t addr, void* dst, uint32_t len) = 0;
+    virtual void write_block(uint32_t addr, const void* src, uint32_t len) = 0;
+    // Waits until interrupt `line` is high or `timeout_us` passes; true if it is high.
+    virtual bool wait_irq(unsigned line, uint64_t timeout_us) = 0;
+    virtual uint64_t now_ns() = 0;
+    enum class level { debug, info, warning };
+    virtual void log(level l, const std::string& msg) = 0;
+};
+
+// Thrown by the firmware when the run cannot go on; what() says where and why.
+struct fw_error : std::exception {
+    std::string text;
+    explicit fw_error(std::string t) : text(std::move(t)) {}
+    const char* what() const noexcept override { return text.c_str(); }
+};
+
+}  // namespace hvp::fw

@@ -1,0 +1,71 @@
+// The controller firmware: the paper's CMOD control logic as code. It probes and
+// configures both OV7720 sensors over SCCB, brings up the CH7301C over I2C,
+// captures a stereo frame into DDR2, runs SOGP, CM and NMS on both images, reads
+// each image's corners from its coordinate BR, marks them on the image in a frame
+// buffer and has the DVI show the left and then the right image. It touches the
+// hardware only through the HAL.
+#pragma once
+
+#include "hvp/fw/hal.h"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace hvp::fw {
+
+struct job_config {
+    uint32_t frames = 1;
+    uint32_t threshold = 1024;
+    bool dedicated = false;          // the accelerator has separate BRs per module (PHASE_ALL)
+    uint32_t width = 640, height = 480;
+    uint32_t sccb_fast = 0;          // 1: 400 kHz SCCB/I2C, 0: 100 kHz
+    uint8_t clkrc = 0x01;            // sensor clock divider register (divide by 2: 12 MHz PCLK at 24 MHz XCLK)
+    uint64_t phase_timeout_us = 200000;
+    uint64_t capture_timeout_us = 1000000;
+};
+
+struct corner_xy {
+    uint32_t row, col;
+};
+
+struct image_result {
+    std::vector<corner_xy> corners;  // as read from the coordinate BR, raster order
+    uint32_t found = 0, stored = 0, dropped = 0;
+};
+
+struct frame_result {
+    uint32_t frame = 0;
+    image_result image[2];  // left, right
+};
+
+class harris_job {
+public:
+    harris_job(hal& h, const job_config& cfg) : hal_(h), cfg_(cfg) {}
+    // Runs the whole job; calls on_frame after each stereo frame was shown.
+    // Throws fw_error with the step that failed.
+    void run(const std::function<void(const frame_result&)>& on_frame);
+
+    // The steps, for tests that drive them one by one.
+    void bring_up();
+    void capture();
+    void detect(frame_result& out);
+    void show(const frame_result& r);
+
+private:
+    void i2c_cmd(unsigned bus, uint32_t cmd, const char* what);
+    void i2c_write(unsigned bus, uint8_t dev, uint8_t reg, uint8_t value);
+    uint8_t i2c_read(unsigned bus, uint8_t dev, uint8_t reg);
+    void probe_sensor(unsigned cam);
+    void configure_sensor(unsigned cam);
+    void init_dvi();
+    void run_phase(uint32_t phase, unsigned image);
+    void mark(uint32_t fb, const std::vector<corner_xy>& corners);
+    void expect_irq(unsigned line, uint64_t timeout_us, const std::string& what);
+
+    hal& hal_;
+    job_config cfg_;
+    uint32_t frame_ = 0;
+};
+
+}  // namespace hvp::fw

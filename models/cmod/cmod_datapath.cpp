@@ -1,0 +1,193 @@
+#include "cmod_datapath.h"
+#include "camera_driver_regs.h"
+#include "cmod_regs.h"
+#include "row_layout.h"
+
+#include <sstream>
+
+using namespace sc_core;
+
+namespace hvp {
+
+cmod_datapath::cmod_datapath(sc_module_name name, sc_time clock_period)
+    : register_device(name, clock_period), mem("mem"), irq("irq") {
+    using namespace cmod_regs;
+    set_msg_type("cmod");
+    add_register("CTRL", CTRL, [this] { return ctrl_; }, [this](uint32_t v) { write_ctrl(v); });
+    add_register("STATUS", STATUS, [this] { return status_; },
+                 [this](uint32_t v) {
+                     status_ &= ~(v & STATUS_STICKY);
+                     update_irq();
+                 });
+    add_register("LEFT_BASE", LEFT_BASE, [this] { return base_[0]; }, [this](uint32_t v) { base_[0] = v; });
+    add_register("RIGHT_BASE", RIGHT_BASE, [this] { return base_[1]; }, [this](uint32_t v) { base_[1] = v; });
+    add_register("ROW_STRIDE", ROW_STRIDE, [this] { return stride_; }, [this](uint32_t v) { stride_ = v; });
+    add_register("WIDTH", WIDTH, [this] { return width_; }, [this](uint32_t v) { width_ = v; });
+    add_register("HEIGHT", HEIGHT, [this] { return height_; }, [this](uint32_t v) { height_ = v; });
+    add_register("BLIT_SRC", BLIT_SRC, [this] { return blit_src_; }, [this](uint32_t v) { blit_src_ = v; });
+    add_register("BLIT_DST", BLIT_DST, [this] { return blit_dst_; }, [this](uint32_t v) { blit_dst_ = v; });
+    add_status("ROWS_LEFT", ROWS_LEFT, [this] { return rows_done_[0]; });
+    add_status("ROWS_RIGHT", ROWS_RIGHT, [this] { return rows_done_[1]; });
+    add_status("FRAME_LEFT", FRAME_LEFT, [this] { return frame_[0]; });
+    add_status("FRAME_RIGHT", FRAME_RIGHT, [this] { return frame_[1]; });
+
+    SC_HAS_PROCESS(cmod_datapath);
+    SC_THREAD(capture_thread);
+    SC_THREAD(blit_thread);
+    SC_METHOD(drive_irq);
+    sensitive << irq_ev_;
+}
+
+void cmod_datapath::attach_camera(unsigned index, camera_driver& driver) {
+    cams_[index & 1] = &driver;
+    driver.on_row_ready([this, index](unsigned br, const camera_driver::row_info& info) { on_row(index & 1, br, info); });
+}
+
+void cmod_datapath::drive_irq() {
+    using namespace cmod_regs;
+    irq.write((ctrl_ & CTRL_IRQ_EN) && (status_ & STATUS_STICKY));
+}
+
+void cmod_datapath::error(const std::string& why) {
+    status_ |= cmod_regs::STATUS_ERROR;
+    update_irq();
+    SC_REPORT_WARNING(msg_type(), (std::string(name()) + ": " + why).c_str());
+}
+
+void cmod_datapath::write_ctrl(uint32_t v) {
+    using namespace cmod_regs;
+    ctrl_ = v & ~(CTRL_CAPTURE | CTRL_BLIT);
+    update_irq();
+    const auto l = layout::layout_for(width_);
+    const bool size_ok = width_ >= 1 && width_ <= 2048 && height_ >= 1 && height_ <= 4096 && stride_ >= l.used_bytes;
+    if (v & CTRL_CAPTURE) {
+        if (status_ & STATUS_CAPTURING) return error("capture started while one runs");
+        if (!cams_[0] || !cams_[1]) return error("capture needs both camera drivers attached");
+        if (!size_ok) return error("capture: bad WIDTH, HEIGHT or ROW_STRIDE");
+        if (width_ * 2 != camera_regs::row_br_bytes)
+            return error("capture: WIDTH " + std::to_string(width_) + " does not match the camera rows (" +
+                         std::to_string(camera_regs::row_br_bytes / 2) + " pixels)");
+        status_ |= STATUS_CAPTURING;
+        for (int c = 0; c < 2; ++c) {
+            armed_[c] = true;
+            started_[c] = false;
+            rows_done_[c] = 0;
+        }
+        capture_start_ = sc_time_stamp();
+    }
+    if (v & CTRL_BLIT) {
+        if (status_ & STATUS_BLITTING) return error("blit started while one runs");
+        if (!size_ok) return error("blit: bad WIDTH, HEIGHT or ROW_STRIDE");
+        if (blit_dst_ % 16) return error("blit: BLIT_DST is not 16-byte aligned");
+        status_ |= STATUS_BLITTING;
+        blit_ev_.notify(SC_ZERO_TIME);
+    }
+}
+
+// In the sensor's process: queue the row; the capture thread moves it.
+void cmod_datapath::on_row(unsigned camera, unsigned br, const camera_driver::row_info& info) {
+    if (!armed_[camera]) return;  // not capturing: the driver keeps the row until firmware takes it
+    rows_.push_back({camera, br, info});
+    row_ev_.notify(SC_ZERO_TIME);
+}
+
+bool cmod_datapath::move(tlm::tlm_command cmd, uint64_t addr, uint8_t* data, uint32_t len, sc_time& t) {
+    tlm::tlm_generic_payload tx;
+    tx.set_command(cmd);
+    tx.set_address(addr);
+    tx.set_data_ptr(data);
+    tx.set_data_length(len);
+    tx.set_streaming_width(len);
+    tx.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    sc_time delay = t - sc_time_stamp();
+    mem->b_transport(tx, delay);
+    t = sc_time_stamp() + delay;
+    if (tx.is_response_ok()) return true;
+    std::ostringstream m;
+    m << (cmd == tlm::TLM_READ_COMMAND ? "read" : "write") << " of " << len << " bytes at 0x" << std::hex << addr
+      << " failed: " << tx.get_response_string();
+    error(m.str());
+    return false;
+}
+
+void cmod_datapath::capture_thread() {
+    using namespace cmod_regs;
+    std::vector<uint16_t> px;
+    std::vector<uint8_t> packed;
+    for (;;) {
+        while (rows_.empty()) wait(row_ev_);
+        const pending_row pr = rows_.front();
+        rows_.pop_front();
+        camera_driver& cam = *cams_[pr.camera];
+        const unsigned c = pr.camera;
+        // A capture takes a whole frame: it begins at the first row 0 after arming.
+        if (!started_[c] && pr.info.row == 0 && armed_[c]) {
+            started_[c] = true;
+            frame_[c] = pr.info.frame;
+        }
+        if (!started_[c] || !armed_[c] || pr.info.frame != frame_[c] || pr.info.row >= height_) {
+            cam.release(pr.br);
+            continue;
+        }
+        // Read the BR over its 128-bit port (one clock of latency, a word a clock)
+        // while the packed row streams into DDR2.
+        const uint8_t* src = cam.row_data(pr.br);
+        px.resize(width_);
+        const bool lsb_first = ctrl_ & CTRL_LSB_FIRST;
+        for (uint32_t x = 0; x < width_; ++x) {
+            const uint8_t a = src[2 * x], b = src[2 * x + 1];
+            px[x] = uint16_t(lsb_first ? (a | b << 8) : (b | a << 8)) & 0x7FFF;
+        }
+        const auto l = layout::layout_for(width_);
+        packed.assign(l.raw_bytes, 0);
+        layout::pack_raw(px.data(), width_, packed.data());
+        sc_time t = sc_time_stamp() + clock_cycles(cam.br(pr.br).port_clocks(block_ram::port_b_id, width_ * 2, true));
+        const bool ok = move(tlm::TLM_WRITE_COMMAND, uint64_t(base_[c]) + uint64_t(pr.info.row) * stride_ + l.raw_offset,
+                             packed.data(), l.raw_bytes, t);
+        wait(t - sc_time_stamp());
+        cam.release(pr.br);
+        if (!ok) {
+            armed_[0] = armed_[1] = false;
+            status_ &= ~STATUS_CAPTURING;
+            continue;
+        }
+        if (++rows_done_[c] == height_) armed_[c] = false;
+        if (!armed_[0] && !armed_[1] && (status_ & STATUS_CAPTURING)) {
+            status_ = (status_ & ~STATUS_CAPTURING) | STATUS_DONE_CAPTURE;
+            capture_clocks_ = uint64_t((sc_time_stamp() - capture_start_) / clock_period());
+            update_irq();
+        }
+    }
+}
+
+void cmod_datapath::blit_thread() {
+    using namespace cmod_regs;
+    std::vector<uint8_t> raw, fb;
+    std::vector<uint16_t> px;
+    for (;;) {
+        wait(blit_ev_);
+        const auto l = layout::layout_for(width_);
+        raw.resize(l.raw_bytes);
+        px.resize(width_);
+        fb.resize(width_ * 2);
+        sc_time t = sc_time_stamp();
+        bool ok = true;
+        for (uint32_t r = 0; r < height_ && ok; ++r) {
+            ok = move(tlm::TLM_READ_COMMAND, uint64_t(blit_src_) + uint64_t(r) * stride_ + l.raw_offset, raw.data(),
+                      l.raw_bytes, t);
+            if (!ok) break;
+            layout::unpack_raw(raw.data(), width_, px.data());
+            for (uint32_t x = 0; x < width_; ++x) {
+                fb[2 * x] = uint8_t(px[x]);
+                fb[2 * x + 1] = uint8_t(px[x] >> 8);
+            }
+            ok = move(tlm::TLM_WRITE_COMMAND, uint64_t(blit_dst_) + uint64_t(r) * width_ * 2, fb.data(), width_ * 2, t);
+        }
+        wait(t - sc_time_stamp());
+        status_ &= ~STATUS_BLITTING;
+        if (ok) status_ |= STATUS_DONE_BLIT;
+        update_irq();
+    }
+}
+
+}  // namespace hvp

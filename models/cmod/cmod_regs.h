@@ -1,0 +1,49 @@
+// Register map of hvp::cmod_datapath: the parts of the paper's controller (CMOD)
+// that move image data outside the Harris phases: capture (camera row BRs -> DDR2)
+// and composing a frame buffer (raw image in DDR2 -> RGB555 frame buffer for the
+// DVI). Shared by the model and the firmware. No SystemC.
+//
+// Capture: set LEFT_BASE, RIGHT_BASE (images in the row layout of row_layout.h),
+// ROW_STRIDE, WIDTH, HEIGHT, then CTRL = CAPTURE (| LSB_FIRST when the sensors send
+// the low byte first). The datapath takes the next whole frame of each camera: each
+// row its driver reports full is copied into DDR2 and its BR released. DONE_CAPTURE
+// rises when both images are complete.
+//
+// Blit: set BLIT_SRC (an image's base in DDR2) and BLIT_DST (frame buffer address),
+// then CTRL = BLIT: every row is unpacked from 15-bit raw to 16-bit little-endian
+// RGB555 words in the frame buffer, WIDTH x HEIGHT, no padding. DONE_BLIT follows.
+#pragma once
+
+#include <cstdint>
+
+namespace hvp::cmod_regs {
+
+constexpr uint32_t CTRL = 0x00;        // RW: CAPTURE and BLIT self-clear
+constexpr uint32_t STATUS = 0x04;      // RO + W1C sticky bits
+constexpr uint32_t LEFT_BASE = 0x08;   // RW
+constexpr uint32_t RIGHT_BASE = 0x0C;  // RW
+constexpr uint32_t ROW_STRIDE = 0x10;  // RW, default 8192
+constexpr uint32_t WIDTH = 0x14;       // RW, default 640
+constexpr uint32_t HEIGHT = 0x18;      // RW, default 480
+constexpr uint32_t BLIT_SRC = 0x1C;    // RW
+constexpr uint32_t BLIT_DST = 0x20;    // RW
+constexpr uint32_t ROWS_LEFT = 0x24;   // RO: rows of the left image captured so far
+constexpr uint32_t ROWS_RIGHT = 0x28;  // RO
+constexpr uint32_t FRAME_LEFT = 0x2C;  // RO: the driver's frame number the left image came from
+constexpr uint32_t FRAME_RIGHT = 0x30; // RO
+
+// CTRL
+constexpr uint32_t CTRL_CAPTURE = 1u << 0;
+constexpr uint32_t CTRL_BLIT = 1u << 1;
+constexpr uint32_t CTRL_IRQ_EN = 1u << 2;
+constexpr uint32_t CTRL_LSB_FIRST = 1u << 3;  // camera bytes arrive low byte first
+
+// STATUS
+constexpr uint32_t STATUS_CAPTURING = 1u << 0;
+constexpr uint32_t STATUS_BLITTING = 1u << 1;
+constexpr uint32_t STATUS_DONE_CAPTURE = 1u << 2;  // sticky
+constexpr uint32_t STATUS_DONE_BLIT = 1u << 3;     // sticky
+constexpr uint32_t STATUS_ERROR = 1u << 4;         // sticky: refused or a transfer failed
+constexpr uint32_t STATUS_STICKY = STATUS_DONE_CAPTURE | STATUS_DONE_BLIT | STATUS_ERROR;
+
+}  // namespace hvp::cmod_regs

@@ -1,0 +1,56 @@
+// The controller the firmware runs on: a bus initiator with the board's interrupt
+// lines, whose thread runs the firmware program. Each HAL call is a bus
+// transaction (b_transport, then the thread waits out its delay) or a wait on an
+// interrupt line, so the firmware spends simulated time the way code on the FPGA's
+// controller would.
+#pragma once
+
+#include "hvp/fw/hal.h"
+#include "memory_map.h"
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_initiator_socket.h>
+
+#include <functional>
+#include <string>
+
+namespace hvp {
+
+class controller : public sc_core::sc_module, private fw::hal {
+public:
+    tlm_utils::simple_initiator_socket<controller> bus;
+    sc_core::sc_in<bool> irq[board::IRQ_COUNT];
+
+    using program = std::function<void(fw::hal&)>;
+    controller(sc_core::sc_module_name name, sc_core::sc_time clock_period, program prog);
+
+    bool finished() const { return finished_; }
+    // Set when the program threw: what it said.
+    const std::string& failure() const { return failure_; }
+    uint64_t bus_accesses() const { return accesses_; }
+    // The firmware's own messages go through this (default: SC_REPORT_INFO).
+    void on_log(std::function<void(fw::hal::level, const std::string&)> fn) { log_ = std::move(fn); }
+
+private:
+    void thread();
+    void access(tlm::tlm_command cmd, uint32_t addr, void* data, uint32_t len);
+
+    // fw::hal
+    uint32_t read32(uint32_t addr) override;
+    void write32(uint32_t addr, uint32_t value) override;
+    void read_block(uint32_t addr, void* dst, uint32_t len) override;
+    void write_block(uint32_t addr, const void* src, uint32_t len) override;
+    bool wait_irq(unsigned line, uint64_t timeout_us) override;
+    uint64_t now_ns() override;
+    void log(level l, const std::string& msg) override;
+
+    sc_core::sc_time clock_;
+    program program_;
+    bool finished_ = false;
+    std::string failure_;
+    uint64_t accesses_ = 0;
+    std::function<void(fw::hal::level, const std::string&)> log_;
+};
+
+}  // namespace hvp

@@ -1,0 +1,70 @@
+// The virtual ML501: every model of the board, bound as the paper's system is
+// wired, with the memory map of memory_map.h. Read it as the board's schematic:
+// the constructor instantiates, maps and binds; nothing else happens here.
+#pragma once
+
+#include "bus.h"
+#include "camera_driver.h"
+#include "ch7301c.h"
+#include "cmod_datapath.h"
+#include "controller.h"
+#include "ddr2.h"
+#include "display_controller.h"
+#include "frame_source.h"
+#include "harris_accel.h"
+#include "i2c_master.h"
+#include "memory_map.h"
+#include "mig.h"
+#include "ov7720.h"
+
+#include <memory>
+#include <string>
+
+namespace hvp {
+
+struct board_config {
+    double clock_mhz = 100.0;              // system clock: controller, accelerator, MIG user side (paper)
+    accel_arch arch = accel_arch::shared;  // the paper's second option
+    accel_timing timing;                   // pipeline depths, data buffer (accel_timing.h)
+    const ddr2_grade* memory_grade = nullptr;  // nullptr: DDR2-400, the slower grade seen on this module
+    unsigned mig_clock_ratio = 1;          // memory clocks per system clock (1: 128 bits a clock, the paper's)
+    uint64_t sensor_xclk_hz = 24000000;    // the OV7720's typical XCLK
+    sc_core::sc_time right_sensor_offset = sc_core::sc_time(1.5, sc_core::SC_MS);  // the sensors run free
+    ch7301c_output dvi;                    // where the DVI frames go
+    // The DVI driver scans DDR2 only for a presented frame (true: every 60 Hz refresh,
+    // which then competes with the accelerator for the DDR2 port from the 2nd frame on).
+    bool dvi_refresh_always = false;
+};
+
+class ml501_board : public sc_core::sc_module {
+public:
+    ml501_board(sc_core::sc_module_name name, const board_config& cfg, std::unique_ptr<frame_source> left,
+                std::unique_ptr<frame_source> right, controller::program firmware);
+
+    const board_config& config() const { return cfg_; }
+    sc_core::sc_time clock_period() const { return clock_; }
+
+    sc_core::sc_time clock_;
+    board_config cfg_;
+
+    // Memory path.
+    bus system_bus;
+    ddr2 memory;
+    mig memory_controller;
+    // Cameras.
+    i2c_bus sccb_left_bus, sccb_right_bus, dvi_i2c_bus;
+    ov7720 sensor_left, sensor_right;
+    camera_driver camera_left, camera_right;
+    i2c_master sccb_left, sccb_right, dvi_i2c;
+    // The accelerator and the controller's datapath.
+    harris_accel accel;
+    cmod_datapath cmod;
+    // Display.
+    ch7301c dvi_encoder;
+    display_controller display;
+    // The controller the firmware runs on, and the interrupt lines into it.
+    controller cpu;
+    sc_core::sc_signal<bool>* irq_lines[board::IRQ_COUNT];
+};
+
+}  // namespace hvp
