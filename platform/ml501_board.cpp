@@ -57,9 +57,9 @@ ml501_board::ml501_board(sc_module_name name, const board_config& cfg, std::uniq
       display("display", dvi_encoder, clock_, cfg.dvi_refresh_always),
       cpu("controller", clock_, std::move(firmware)) {
     // Sensors on their own SCCB buses (both answer 0x21); the encoder on the DVI I2C.
-    sccb_left_bus.attach(ov7720_regs::sccb_address, sensor_left);
-    sccb_right_bus.attach(ov7720_regs::sccb_address, sensor_right);
-    dvi_i2c_bus.attach(ch7301c_regs::i2c_address, dvi_encoder);
+    if (cfg.fit_left_sensor) sccb_left_bus.attach(ov7720_regs::sccb_address, sensor_left);
+    if (cfg.fit_right_sensor) sccb_right_bus.attach(ov7720_regs::sccb_address, sensor_right);
+    if (cfg.fit_dvi_encoder) dvi_i2c_bus.attach(ch7301c_regs::i2c_address, dvi_encoder);
     sensor_left.dvp(camera_left);
     sensor_right.dvp(camera_right);
     cmod.attach_camera(0, camera_left);

@@ -34,6 +34,9 @@ struct board_config {
     // The DVI driver scans DDR2 only for a presented frame (true: every 60 Hz refresh,
     // which then competes with the accelerator for the DDR2 port from the 2nd frame on).
     bool dvi_refresh_always = false;
+    // Parts fitted on the board: a firmware developer can take one off to see the
+    // firmware's error path (a sensor off the header, the DVI encoder absent).
+    bool fit_left_sensor = true, fit_right_sensor = true, fit_dvi_encoder = true;
 };
 
 class ml501_board : public sc_core::sc_module {

@@ -1,0 +1,191 @@
+// harris-vp as its users run it: the corners it reports are harris-ref's on the same
+// RGB555 frames, a run is reproducible byte for byte, and bad input is refused.
+#include "frame_source.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string data_dir = "/usr/share/doc/opencv-doc/examples/data/";
+
+struct result {
+    int status;
+    std::string out, err;
+};
+
+fs::path scratch(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("hvp_e2e_" + std::to_string(::getpid())) / name;
+    fs::create_directories(d.parent_path());
+    return d;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+result run(const std::string& exe, const std::string& args) {
+    const fs::path out = scratch("stdout"), err = scratch("stderr");
+    const std::string cmd = "SC_COPYRIGHT_MESSAGE=DISABLE " + exe + " " + args + " >" + out.string() + " 2>" + err.string();
+    const int raw = std::system(cmd.c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+
+// "row,col" lines of a harris-ref CSV (row,col,cm) or a harris-vp CSV (row,col).
+std::vector<std::string> corner_lines(const std::string& csv) {
+    std::vector<std::string> out;
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+        const auto a = line.find(','), b = line.find(',', a + 1);
+        out.push_back(line.substr(0, b));
+    }
+    return out;
+}
+
+// harris-ref's corners for a picture file.
+std::vector<std::string> reference_corners(const fs::path& picture) {
+    const fs::path csv = scratch(picture.filename().string() + ".ref.csv");
+    const auto r = run(HARRIS_REF, picture.string() + " --csv " + csv.string());
+    EXPECT_EQ(r.status, 0) << r.err;
+    return corner_lines(slurp(csv));
+}
+
+void expect_same_corners_as_harris_ref(const fs::path& out_dir, const std::string& frame, const fs::path& left,
+                                       const fs::path& right) {
+    const auto vp_left = corner_lines(slurp(out_dir / frame / "corners_left.csv"));
+    const auto vp_right = corner_lines(slurp(out_dir / frame / "corners_right.csv"));
+    EXPECT_EQ(slurp(out_dir / frame / "corners_left.csv").rfind("row,col\n", 0), 0u);
+    EXPECT_FALSE(vp_left.empty());
+    EXPECT_EQ(vp_left, reference_corners(left));
+    EXPECT_EQ(vp_right, reference_corners(right));
+}
+
+TEST(e2e, built_in_scene_corners_equal_harris_ref) {
+    const fs::path out = scratch("scene");
+    const auto r = run(HARRIS_VP, "--out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("total"), std::string::npos);
+    // The same pictures the sensors saw, as files for harris-ref.
+    const fs::path left = scratch("scene_left.png"), right = scratch("scene_right.png");
+    cv::imwrite(left.string(), hvp::make_scene_source(hvp::stereo_view::left)->frame(0));
+    cv::imwrite(right.string(), hvp::make_scene_source(hvp::stereo_view::right)->frame(0));
+    expect_same_corners_as_harris_ref(out, "frame0000", left, right);
+    for (const char* f : {"frame0000/left.png", "frame0000/right.png", "report.json"})
+        EXPECT_TRUE(fs::exists(out / f)) << f;
+    const cv::Mat shown = cv::imread((out / "frame0000/left.png").string());
+    EXPECT_EQ(shown.cols, 640);
+    EXPECT_EQ(shown.rows, 480);
+}
+
+TEST(e2e, real_stereo_pair_corners_equal_harris_ref) {
+    const fs::path left = data_dir + "left01.jpg", right = data_dir + "right01.jpg";
+    if (!fs::exists(left) || !fs::exists(right))
+        GTEST_SKIP() << "needs Debian's opencv-doc for " << left << " (apt-get install opencv-doc, or scripts/setup.sh)";
+    const fs::path out = scratch("pair");
+    const auto r = run(HARRIS_VP, "--quiet --left " + left.string() + " --right " + right.string() + " --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, "");  // --quiet
+    expect_same_corners_as_harris_ref(out, "frame0000", left, right);
+}
+
+TEST(e2e, a_sequence_gives_one_picture_per_captured_frame) {
+    const fs::path dir = scratch("seq");
+    fs::create_directories(dir);
+    // Two different pictures: the built-in scene and its mirror image.
+    cv::Mat a = hvp::make_scene_source(hvp::stereo_view::left)->frame(0), b;
+    cv::flip(a, b, 1);
+    cv::imwrite((dir / "shot_0.png").string(), a);
+    cv::imwrite((dir / "shot_1.png").string(), b);
+    const fs::path out = scratch("seq_out");
+    const std::string pattern = (dir / "shot_%d.png").string();
+    const auto r = run(HARRIS_VP, "--quiet --frames 2 --left " + pattern + " --right " + pattern + " --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    expect_same_corners_as_harris_ref(out, "frame0000", dir / "shot_0.png", dir / "shot_0.png");
+    expect_same_corners_as_harris_ref(out, "frame0001", dir / "shot_1.png", dir / "shot_1.png");
+    EXPECT_NE(slurp(out / "report.json").find("\"frames\": 2"), std::string::npos);
+}
+
+TEST(e2e, the_same_run_twice_gives_byte_identical_outputs) {
+    const fs::path a = scratch("twice_a"), b = scratch("twice_b");
+    ASSERT_EQ(run(HARRIS_VP, "--quiet --frames 2 --out " + a.string()).status, 0);
+    ASSERT_EQ(run(HARRIS_VP, "--quiet --frames 2 --out " + b.string()).status, 0);
+    for (const char* f : {"frame0000/left.png", "frame0000/right.png", "frame0000/corners_left.csv",
+                          "frame0000/corners_right.csv", "frame0001/left.png", "frame0001/corners_right.csv"}) {
+        const std::string x = slurp(a / f), y = slurp(b / f);
+        EXPECT_FALSE(x.empty()) << f;
+        EXPECT_EQ(x, y) << f;
+    }
+    // report.json differs only in the wall time it measured.
+    const std::regex wall("\"wall_seconds\": [0-9.e+-]+");
+    EXPECT_EQ(std::regex_replace(slurp(a / "report.json"), wall, ""), std::regex_replace(slurp(b / "report.json"), wall, ""));
+}
+
+TEST(e2e, report_json_has_the_figures_users_read) {
+    const fs::path out = scratch("report");
+    ASSERT_EQ(run(HARRIS_VP, "--quiet --out " + out.string()).status, 0);
+    const std::string j = slurp(out / "report.json");
+    for (const char* key : {"\"clock_mhz\"", "\"phases\"", "\"sogp\"", "\"cm\"", "\"nms\"", "\"cycles\"", "\"ms\"",
+                            "\"occupancy_active\"", "\"occupancy_total\"", "\"total_cycles\"", "\"total_ms\"",
+                            "\"pixels_per_clock\"", "\"images\"", "\"left\"", "\"right\"", "\"corners_stored\"",
+                            "\"corners_dropped\"", "\"ddr2\"", "\"row_misses\"", "\"refreshes\"", "\"efficiency\"",
+                            "\"breakdown\"", "\"frames\"", "\"wall_seconds\""})
+        EXPECT_NE(j.find(key), std::string::npos) << key;
+}
+
+TEST(e2e, bad_input_gives_one_line_and_status_2) {
+    const fs::path empty_dir = scratch("empty_dir");
+    fs::create_directories(empty_dir);
+    const fs::path one = scratch("one_0.png");
+    cv::imwrite(one.string(), cv::Mat(48, 64, CV_8UC3, cv::Scalar(1, 2, 3)));
+    const std::pair<std::string, std::string> cases[] = {
+        {"--left /no/such.png", "/no/such.png"},
+        {"--right " + empty_dir.string(), empty_dir.string()},
+        {"--frames 0", "--frames"},
+        {"--frames 2 --left " + scratch("one_%d.png").string(), "--frames"},
+        {"--threshold -1", "--threshold"},
+        {"--clock-mhz 0", "--clock-mhz"},
+        {"--clock-mhz abc", "clock-mhz"},
+        {"--arch triple", "--arch"},
+        {"--log-level loud", "--log-level"},
+        {"--ddr2 DDR9", "--ddr2"},
+        {"--bogus", "bogus"},
+        {"--out /proc/harris-vp-cannot", "/proc/harris-vp-cannot"},
+    };
+    for (const auto& [args, names] : cases) {
+        const auto r = run(HARRIS_VP, args);
+        EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+        EXPECT_NE(r.err.find(names), std::string::npos) << args << ": " << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    }
+}
+
+TEST(e2e, help_lists_every_option_with_its_default) {
+    const auto r = run(HARRIS_VP, "--help");
+    EXPECT_EQ(r.status, 0);
+    for (const char* opt : {"--left", "--right", "--frames", "--out", "--threshold", "--clock-mhz", "--arch", "--trace",
+                            "--log-level", "--quiet", "harris-vp-out", "scene:left"})
+        EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+}
+
+TEST(e2e, trace_writes_a_vcd_of_the_interrupt_lines) {
+    const fs::path vcd = scratch("run.vcd");
+    ASSERT_EQ(run(HARRIS_VP, "--quiet --out " + scratch("trace").string() + " --trace " + vcd.string()).status, 0);
+    const std::string v = slurp(vcd);
+    EXPECT_NE(v.find("$var"), std::string::npos);
+    EXPECT_NE(v.find("irq_accel"), std::string::npos);
+}
+
+}  // namespace
