@@ -109,12 +109,43 @@ uint64_t ddr2_engine::activate_time(unsigned bank, uint64_t ready) {
     return act;
 }
 
+void ddr2_engine::set_write_fifo(unsigned depth_words) {
+    // A burst's words must fit: the FIFO holds at least one burst.
+    wdf_exit_.assign(depth_words ? std::max<uint64_t>(depth_words, burst_bytes() / ui_word_bytes) : 0, 0);
+    wdf_words_ = 0;
+    wdf_slot_ = 0;
+    wdf_last_entry_ = 0;
+}
+
 ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t len, uint64_t arrival,
-                                          const pacing& pace) {
+                                          const pacing& pace, bool posted) {
     result r;
     if (len == 0) return r;
     const uint64_t bb = burst_bytes();
     const unsigned half = c_.burst_clocks();
+    posted = posted && write && !wdf_exit_.empty();
+    const uint64_t depth = wdf_exit_.size(), words_per_burst = bb / ui_word_bytes;
+    const uint64_t first_block = addr / bb;
+    // Entry clocks of the words of transfer burst j (0-based), not before `ready`; returns
+    // the last word's entry. Reads the FIFO ring; `g`, `last` are the running word count
+    // and last entry (locals, so a tentative run can be dropped).
+    auto enter = [&](uint64_t j, uint64_t ready, uint64_t& g, uint64_t& last, size_t& slot) {
+        for (uint64_t w = 0; w < words_per_burst; ++w, ++g) {
+            const uint64_t i = j * words_per_burst + w;
+            uint64_t e = std::max(arrival + i, ready);
+            if (g > 0) e = std::max(e, last + 1);
+            if (g >= depth) e = std::max(e, wdf_exit_[slot]);  // the slot of word g - depth
+            last = e;
+            if (++slot == depth) slot = 0;
+        }
+        return last;
+    };
+    auto leave = [&](size_t slot_end, uint64_t cas) {  // the burst's words left at its CAS
+        for (uint64_t w = 0; w < words_per_burst; ++w) {
+            slot_end = slot_end ? slot_end - 1 : depth - 1;
+            wdf_exit_[slot_end] = cas;
+        }
+    };
     uint64_t cursor = std::max(arrival, free_at_);
     stats_.clocks.queue += cursor - arrival;
     const uint64_t service_start = cursor;
@@ -123,16 +154,17 @@ ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t le
         const uint64_t byte = block * bb;
         const unsigned bank = ddr2_geometry::bank(byte), row = ddr2_geometry::row(byte);
 
+        uint64_t ready = 0;
         if (pace.ready && pace.granule_bytes) {
             // The burst carries the transfer's bytes [lo, hi); it waits for the latest of them.
             const uint64_t lo = std::max(byte, addr) - addr, hi = std::min(byte + bb, addr + len) - addr;
-            uint64_t ready = 0;
             for (uint64_t g = lo / pace.granule_bytes; g <= (hi - 1) / pace.granule_bytes && g < pace.count; ++g)
                 ready = std::max(ready, pace.ready[g]);
-            if (ready > cursor) {
-                stats_.clocks.pacing += ready - cursor;
-                cursor = ready;
-            }
+        }
+        const uint64_t offered = ready;
+        if (ready > cursor) {
+            stats_.clocks.pacing += ready - cursor;
+            cursor = ready;
         }
 
         // Refresh first: the counter may have fallen due while the last burst ran.
@@ -167,6 +199,15 @@ ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t le
             stats_.clocks.row += cas_ready - cursor;
             cursor = cas_ready;
         }
+        if (posted) {
+            // The command was there at arrival (the row could open); the WRITE needs its data,
+            // which crosses the UI a word a clock into the FIFO.
+            const uint64_t data_in = enter(block - first_block, offered, wdf_words_, wdf_last_entry_, wdf_slot_) + 1;
+            if (data_in > cursor) {
+                stats_.clocks.pacing += data_in - cursor;
+                cursor = data_in;
+            }
+        }
         if (any_cas_ && last_write_ != write) {
             const uint64_t ta = last_cas_ + (last_write_ ? c_.wr_to_rd : c_.rd_to_wr);
             if (ta > cursor) {
@@ -182,6 +223,49 @@ ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t le
         uint64_t run = pace.ready ? 0 : std::min(last, row_last) - block;  // paced: burst by burst
         if (run && policy_.refresh && c_.trefi)
             run = std::min(run, next_refresh_ > cursor ? (next_refresh_ - cursor + half - 1) / half - 1 : 0);
+        if (posted) {
+            leave(wdf_slot_, cursor);
+            // A run burst must find its data in the FIFO by its CAS; stop the run at the
+            // first that would not (it then goes through the loop and waits).
+            auto step = [&](uint64_t k) {
+                uint64_t g = wdf_words_, last_entry = wdf_last_entry_;
+                size_t slot = wdf_slot_;
+                if (enter(block - first_block + k, 0, g, last_entry, slot) + 1 > cursor + k * half) return false;
+                wdf_words_ = g;
+                wdf_last_entry_ = last_entry;
+                wdf_slot_ = slot;
+                leave(slot, cursor + k * half);
+                return true;
+            };
+            uint64_t placed = 0;
+            if (run && step(1)) placed = 1;
+            if (placed && run > 1) {
+                // Bursts 2..run. Data enters and leaves a word a clock (BL/2 words a burst,
+                // BL/2 clocks apart), so after burst 1 the entries follow the chain
+                // max(arrival + i, last + 1) unless an exit holds one back; every exit of a
+                // word `depth` earlier is at most m + BL/2 + n - 1 - depth for the last word
+                // (m: burst 1's CAS, n: words left). When that cannot bind, skip the words.
+                const uint64_t n = (run - 1) * words_per_burst;
+                const uint64_t i_last = (block - first_block + run + 1) * words_per_burst - 1;
+                const uint64_t m = cursor + half, c2 = cursor + 2 * half;
+                const uint64_t chain = std::max(arrival + i_last, wdf_last_entry_ + n);
+                if (m + half + n - 1 <= chain + depth) {
+                    const uint64_t t0 = n > depth ? n - depth : 0;  // only the last `depth` exits matter
+                    size_t slot = (wdf_slot_ + t0) % depth;
+                    for (uint64_t t = t0; t < n; ++t) {
+                        wdf_exit_[slot] = c2 + half * (t / words_per_burst);
+                        if (++slot == depth) slot = 0;
+                    }
+                    wdf_words_ += n;
+                    wdf_slot_ = (wdf_slot_ + n) % depth;
+                    wdf_last_entry_ = chain;
+                    placed = run;
+                } else {
+                    for (uint64_t k = 2; k <= run && step(k); ++k) placed = k;
+                }
+            }
+            run = placed;
+        }
         const uint64_t cas = cursor + run * half;  // the run's last CAS
         block += run;
         stats_.row_hits += run;
@@ -197,6 +281,7 @@ ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t le
         free_at_ = cursor;
     }
     r.done = r.last_cas + (write ? c_.wl : c_.cl) + half;
+    r.accepted = posted ? wdf_last_entry_ + 1 : r.done;
     stats_.clocks.latency += r.done - cursor;
     stats_.busy_clocks += r.done - std::max(service_start, std::min(busy_until_, r.done));
     busy_until_ = std::max(busy_until_, r.done);

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace hvp {
 
@@ -79,6 +80,7 @@ public:
     struct result {
         uint64_t first_cas = 0, last_cas = 0;  // clocks of the first and last CAS
         uint64_t done = 0;                     // clock at which the last data beat is on the bus
+        uint64_t accepted = 0;                 // posted write: all data taken by the FIFO; else done
     };
 
     ddr2_engine(const ddr2_clocks& clocks, ddr2_policy policy = {}, uint64_t origin = 0);
@@ -94,10 +96,20 @@ public:
 
     // A read or write of `len` bytes at byte `addr` whose command reaches the controller at
     // clock `arrival`. Bursts are aligned: every 32-byte (BL4) block the range touches is one.
-    result transfer(bool write, uint64_t addr, uint64_t len, uint64_t arrival, const pacing& pace);
+    //
+    // `posted` (writes, with a write-data FIFO set): the data crosses a 128-bit user
+    // interface one word a clock from `arrival` into a FIFO of set_write_fifo() words, a
+    // word entering no earlier than the word `depth` before it left (at its burst's CAS);
+    // a burst issues no earlier than the clock after its last word entered, and
+    // result::accepted is the clock after the transfer's last word entered: when a posted
+    // write is done for the initiator. The memory keeps working after that (free_at()).
+    result transfer(bool write, uint64_t addr, uint64_t len, uint64_t arrival, const pacing& pace,
+                    bool posted = false);
     result transfer(bool write, uint64_t addr, uint64_t len, uint64_t arrival) {
         return transfer(write, addr, len, arrival, pacing());
     }
+    // The MIG's write-data FIFO depth in 128-bit words for posted writes (0: none).
+    void set_write_fifo(unsigned depth_words);
 
     const ddr2_clocks& clocks() const { return c_; }
     const ddr2_policy& policy() const { return policy_; }
@@ -136,6 +148,12 @@ private:
     uint64_t free_at_ = 0, busy_until_ = 0, use_counter_ = 0;
     uint64_t next_refresh_;
     ddr2_stats stats_;
+    // Posted writes: the write-data FIFO.
+    static constexpr unsigned ui_word_bytes = 16;
+    std::vector<uint64_t> wdf_exit_;  // ring: the clock each of the last depth words left
+    uint64_t wdf_words_ = 0;          // words entered so far
+    size_t wdf_slot_ = 0;             // wdf_words_ % depth: the ring slot of the next word
+    uint64_t wdf_last_entry_ = 0;     // clock the last word entered
 };
 
 }  // namespace hvp

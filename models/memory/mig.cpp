@@ -30,6 +30,7 @@ mig::mig(sc_core::sc_module_name name, ddr2& memory, const mig_config& cfg)
     // The MIG generates the memory clock; the refresh counter starts with calibration done.
     memory_.configure(cfg_.controller_clock / double(cfg_.clock_ratio), cfg_.burst_length, cfg_.policy,
                       cfg_.init_delay);
+    memory_.engine().set_write_fifo(cfg_.posted_writes ? cfg_.wdf_depth : 0);
     init_clock_ = memory_.clock_at_or_after(cfg_.init_delay);
     socket.register_b_transport(this, &mig::b_transport);
     socket.register_transport_dbg(this, &mig::transport_dbg);
@@ -64,9 +65,10 @@ void mig::b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& delay) {
     const sc_core::sc_time now = sc_core::sc_time_stamp();
     const uint64_t arrival = ready_clock(memory_.clock_at_or_after(now + delay) + cfg_.cmd_latency);
     const auto pace = pacing_of(tx, memory_, now + delay, cfg_.cmd_latency, arrival, ready_);
-    const auto r = memory_.engine().transfer(tx.is_write(), tx.get_address(), tx.get_data_length(), arrival, pace);
+    const auto r = memory_.engine().transfer(tx.is_write(), tx.get_address(), tx.get_data_length(), arrival, pace,
+                                             cfg_.posted_writes);
     memory_.store().copy(tx, tx.get_address());
-    const uint64_t done = r.done + (tx.is_read() ? cfg_.read_latency : 0);
+    const uint64_t done = tx.is_read() ? r.done + cfg_.read_latency : r.accepted;
     delay = memory_.time_of(done) - now;
     tx.set_dmi_allowed(dmi_enabled_);
     ++stats_.transfers;

@@ -8,7 +8,10 @@
 //    reaches the MIG at sc_time_stamp() + the incoming delay (+ cmd_latency); if the
 //    previous transfer is still issuing it waits (statistics: queue); refresh falls due
 //    from absolute time; the returned delay runs to the last data word delivered (read,
-//    + read_latency) or taken by the memory (write). Before phy_init_done a command
+//    + read_latency) or accepted by the write-data FIFO (write, posted: the data crosses
+//    the UI one 128-bit word a clock and waits when the FIFO is full; with posted_writes
+//    off, until the memory has taken it). The memory works on after a posted write:
+//    the next transfer may find the controller busy. Before phy_init_done a command
 //    waits for it. A paced_transfer extension (models/common/paced_transfer.h) holds
 //    burst k back until its ready time: an output buffer's row written as one call.
 //  - The user interface (UI) the paper's controller sees, for tests and for an accurate
@@ -55,6 +58,7 @@ struct mig_config {
     unsigned almost_full_margin = 4;            // afull when this few entries are free
     unsigned cmd_latency = 0;                   // memory clocks from UI to the controller
     unsigned read_latency = 0;                  // memory clocks from the bus to rd_data_valid
+    bool posted_writes = true;                  // fast-path writes return once the FIFO has the data
     ddr2_policy policy;                         // up to 4 open rows (LRU), refresh on
 };
 

@@ -7,6 +7,8 @@
 #include "sc_testing.h"
 #include "tlm_bench.h"
 
+#include <random>
+
 using namespace sc_core;
 
 namespace {
@@ -299,6 +301,38 @@ TEST(ddr2, with_one_open_row_allowed_the_least_recently_used_bank_is_closed) {
         EXPECT_EQ(b.rd(32, 32, 40), 40 + tRCD + CL + HALF);
         EXPECT_EQ(b.mem.stats().row_hits, 0u);
     });
+}
+
+TEST(ddr2_engine, row_runs_computed_in_one_step_match_burst_by_burst) {
+    // A pacing array of zeros changes no timing but makes the engine walk every burst; the
+    // same seeded traffic through both must give the same clocks, posted writes included
+    // (a small write FIFO so that it fills), across row changes, turnarounds and refreshes.
+    const auto clocks = hvp::ddr2_clocks::derive(hvp::default_ddr2_grade(), 10000);
+    hvp::ddr2_engine fast(clocks), slow(clocks);
+    fast.set_write_fifo(8);
+    slow.set_write_fifo(8);
+    std::mt19937 rng(7);
+    const std::vector<uint64_t> zeros(1024, 0);
+    hvp::ddr2_engine::pacing none, walk{zeros.data(), zeros.size(), 32};
+    uint64_t t = 0;
+    for (int i = 0; i < 3000; ++i) {
+        const bool write = rng() % 2, posted = rng() % 4 != 0;
+        const uint64_t len = 1 + rng() % 16384, addr = (rng() % 4) * BANK1 + rng() % (1 << 20);
+        t += rng() % 3 == 0 ? rng() % 3000 : 0;
+        const auto a = fast.transfer(write, addr, len, t, none, posted);
+        const auto b = slow.transfer(write, addr, len, t, walk, posted);
+        ASSERT_EQ(a.first_cas, b.first_cas) << i;
+        ASSERT_EQ(a.last_cas, b.last_cas) << i;
+        ASSERT_EQ(a.done, b.done) << i;
+        ASSERT_EQ(a.accepted, b.accepted) << i;
+        if (rng() % 2) t = write && posted ? a.accepted : a.done;
+    }
+    EXPECT_EQ(fast.stats().clocks.total(), slow.stats().clocks.total());
+    EXPECT_EQ(fast.stats().row_hits, slow.stats().row_hits);
+    EXPECT_EQ(fast.stats().refreshes, slow.stats().refreshes);
+    EXPECT_GT(fast.stats().refreshes, 10u);
+    EXPECT_GT(fast.stats().row_misses, 100u);
+    EXPECT_GT(fast.stats().clocks.turnaround, 0u);
 }
 
 TEST(ddr2, statistics_reset_and_print_as_json) {

@@ -112,8 +112,11 @@ TEST(mig, a_transfer_arriving_while_another_is_served_waits_and_pays_the_turnaro
     board b("b");
     hvp::testing::run([&] {
         // cpu writes 1 KB (32 bursts) at 0: ACT 0, WRITEs at 2, 4, ..., 64, slot free at 66.
+        // The write is posted: it returns when its 64 words have crossed the UI, one a clock
+        // (the memory drains them as fast, so the FIFO never fills).
         const uint64_t w = b.xfer(b.cpu, tlm::TLM_WRITE_COMMAND, 0, 1024);
-        EXPECT_EQ(w, tRCD + 31 * HALF + WL + HALF);
+        EXPECT_EQ(w, 1024u / 16u);
+        const uint64_t write_span = tRCD + 31 * HALF + WL + HALF;  // until the last data is on the bus
         // dma reads 32 bytes of the same row, also at time 0: queued until 66, then the
         // write-to-read turnaround from the last WRITE at 64 holds the READ until 70.
         const uint64_t r = b.xfer(b.dma, tlm::TLM_READ_COMMAND, 4096, 32);
@@ -122,8 +125,8 @@ TEST(mig, a_transfer_arriving_while_another_is_served_waits_and_pays_the_turnaro
         const auto& s = b.mig.memory_stats();
         EXPECT_EQ(s.clocks.queue, last_write + HALF);
         EXPECT_EQ(s.clocks.turnaround, WR_TO_RD - HALF);
-        // Every clock of both transfers is accounted for once.
-        EXPECT_EQ(s.clocks.total(), w + r);
+        // Every clock of both transfers' time in the memory is accounted for once.
+        EXPECT_EQ(s.clocks.total(), write_span + r);
         EXPECT_EQ(s.clocks.data, 33 * HALF);
         EXPECT_EQ(s.clocks.latency, WL + CL);
     });
@@ -159,7 +162,9 @@ TEST(mig, a_paced_write_issues_each_burst_no_earlier_than_its_data_is_offered) {
     board b("b");
     hvp::testing::run([&] {
         // Four bursts offered at 0, 10, 20, 30 clocks after arrival (a filling data buffer).
-        // ACT 0, WRITE 2 (tRCD); then each WRITE waits for its data: 10, 20, 30.
+        // Each burst's two words cross the UI in the two clocks from its offer, so the
+        // WRITEs issue at 2 (also tRCD after ACT 0), 12, 22 and 32; the posted write is done
+        // for the initiator at 32, the last data is on the bus WL + BL/2 later.
         hvp::paced_transfer pace;
         for (int k = 0; k < 4; ++k) pace.ready.push_back(clk * (10.0 * k));
         std::vector<uint8_t> v(128, 1);
@@ -174,10 +179,32 @@ TEST(mig, a_paced_write_issues_each_burst_no_earlier_than_its_data_is_offered) {
         b.cpu.out->b_transport(tx, d);
         tx.clear_extension(&pace);
         EXPECT_EQ(tx.get_response_status(), tlm::TLM_OK_RESPONSE);
-        EXPECT_EQ(d, clk * double(30 + WL + HALF));
+        EXPECT_EQ(d, clk * 32.0);
         const auto& c = b.mig.memory_stats().clocks;
-        EXPECT_EQ(c.pacing, (10 - (tRCD + HALF)) + (20 - 12) + (30 - 22));
-        EXPECT_EQ(c.total(), 30 + WL + HALF);
+        EXPECT_EQ(c.pacing, (12 - (2 + HALF)) + (22 - (12 + HALF)) + (32 - (22 + HALF)));
+        EXPECT_EQ(c.total(), 32 + WL + HALF);
+    });
+}
+
+TEST(mig, a_posted_write_returns_when_the_fifo_has_its_data_and_waits_when_it_is_full) {
+    hvp::mig_config small = quick_config(), large = quick_config(), unposted = quick_config();
+    small.wdf_depth = 4;
+    unposted.posted_writes = false;
+    board s("s", small), l("l", large), u("u", unposted);
+    hvp::testing::run([&] {
+        // 192 bytes (12 words, 6 bursts) from 64 bytes below the end of row 0, at clock 0.
+        // Row 0: ACT 0, WRITEs at 2 and 4 (words 0-3 entered at 0-3). Row 1: the PRECHARGE
+        // waits for write-to-precharge (4 + 6 = 10), ACT 12, WRITEs at 14, 16, 18, 20.
+        const uint64_t addr = ROW1 - 64, last_cas = 20;
+        // With a 4-word FIFO, word 8 waits for word 4 to leave at 14: words 8-11 enter at
+        // 14..17, so the write is taken at 18. With 64 words the UI pace sets it: 12.
+        EXPECT_EQ(s.wr(addr, 192), 18u);
+        EXPECT_EQ(l.wr(addr, 192), 12u);
+        EXPECT_EQ(u.wr(addr, 192), last_cas + WL + HALF);  // not posted: the memory's completion
+        // The memory is still busy when the posted write returns: a read issued then waits
+        // for the last WRITE's slot (22) and the write-to-read turnaround (20 + 6).
+        EXPECT_EQ(s.rd(addr + 128, 32, 18), last_cas + WR_TO_RD + CL + HALF);
+        EXPECT_EQ(s.mig.memory_stats().clocks.queue, last_cas + HALF - 18);
     });
 }
 
