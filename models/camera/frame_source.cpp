@@ -4,6 +4,7 @@
 #include "imaging/scene.h"
 
 #include <opencv2/videoio.hpp>
+#include <opencv2/videoio/registry.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -123,7 +124,10 @@ public:
 private:
     void open() {
         cap_.release();
-        if (!cap_.open(path_)) throw frame_source_error(path_ + ": not a video OpenCV can read");
+        // FFmpeg when OpenCV has it: deterministic, and it fails cleanly on a non-video,
+        // where CAP_ANY would also try GStreamer and the image-sequence reader.
+        const int api = cv::videoio_registry::hasBackend(cv::CAP_FFMPEG) ? cv::CAP_FFMPEG : cv::CAP_ANY;
+        if (!cap_.open(path_, api)) throw frame_source_error(path_ + ": not a video OpenCV can read");
         next_ = 0;
         last_.release();
     }

@@ -189,9 +189,10 @@ void ov7720::run() {
         const window win = current_window();
         const bool rgb565 = (regs_[COM7] & COM7_FMT_MASK) == COM7_FMT_RGB565;
         const bool swap = regs_[COM3] & COM3_SWAP_BYTES;
-        std::vector<sc_core::sc_time> row_end(win.h);
+        // Members, not locals: this thread never returns, and its locals would never be freed.
+        row_end_.resize(win.h);
         for (unsigned r = 0; r < win.h; ++r)
-            row_end[r] = t0 + pclk_time(uint64_t(first_active_line + win.y + r) * pclk_per_line + 2ull * (win.x + win.w));
+            row_end_[r] = t0 + pclk_time(uint64_t(first_active_line + win.y + r) * pclk_per_line + 2ull * (win.x + win.w));
         if (active && !prepare_frame(win, rgb565)) {
             active = false;
             done_ = true;
@@ -212,7 +213,7 @@ void ov7720::run() {
                 row_bytes_[2 * c] = swap ? lo : hi;
                 row_bytes_[2 * c + 1] = swap ? hi : lo;
             }
-            wait_until(row_end[r]);
+            wait_until(row_end_[r]);
             dvp->dvp_row_done(dvp_row{n, r, row_bytes_.data(), row_bytes_.size()});
         }
         wait_until(t_end);

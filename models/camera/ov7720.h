@@ -79,6 +79,7 @@ private:
     bool warned_resize_ = false, warned_window_ = false, done_ = false;
     std::vector<uint16_t> words_;
     std::vector<uint8_t> row_bytes_;
+    std::vector<sc_core::sc_time> row_end_;
     sc_core::sc_event source_done_;
 };
 

@@ -84,27 +84,31 @@ const mode* display_controller::check_config() {
 
 bool display_controller::read_row(uint32_t y, uint32_t width, harris::image555& img) {
     row_.resize(std::size_t(width) * 2);
-    tlm::tlm_generic_payload tx;
     sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
-    tx.set_command(tlm::TLM_READ_COMMAND);
-    tx.set_address(uint64_t(fb_) + uint64_t(y) * width * 2);
-    tx.set_data_ptr(row_.data());
-    tx.set_data_length(unsigned(row_.size()));
-    tx.set_streaming_width(unsigned(row_.size()));
-    tx.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
-    bus->b_transport(tx, delay);
-    if (tx.get_response_status() != tlm::TLM_OK_RESPONSE) {
-        std::ostringstream m;
-        m << name() << ": frame-buffer read of row " << y << " at 0x" << std::hex << tx.get_address()
-          << " failed: " << tx.get_response_string();
-        SC_REPORT_WARNING(msg_type(), m.str().c_str());
-        sticky_ |= STATUS_BUS_ERR;
-        update_irq();
-        return false;
+    {
+        // The payload lives only around the call: nothing of it may be pending in a
+        // wait of this never-ending thread.
+        tlm::tlm_generic_payload tx;
+        tx.set_command(tlm::TLM_READ_COMMAND);
+        tx.set_address(uint64_t(fb_) + uint64_t(y) * width * 2);
+        tx.set_data_ptr(row_.data());
+        tx.set_data_length(unsigned(row_.size()));
+        tx.set_streaming_width(unsigned(row_.size()));
+        tx.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+        bus->b_transport(tx, delay);
+        if (tx.get_response_status() != tlm::TLM_OK_RESPONSE) {
+            std::ostringstream m;
+            m << name() << ": frame-buffer read of row " << y << " at 0x" << std::hex << tx.get_address()
+              << " failed: " << tx.get_response_string();
+            SC_REPORT_WARNING(msg_type(), m.str().c_str());
+            sticky_ |= STATUS_BUS_ERR;
+            update_irq();
+            return false;
+        }
     }
-    if (delay > sc_core::SC_ZERO_TIME) wait(delay);
     // 16-bit little-endian words; bit 15 is not a colour bit.
     for (uint32_t x = 0; x < width; ++x) img.at(y, x) = uint16_t((row_[2 * x] | row_[2 * x + 1] << 8) & 0x7FFF);
+    if (delay > sc_core::SC_ZERO_TIME) wait(delay);
     return true;
 }
 
@@ -122,7 +126,9 @@ void display_controller::run() {
         const uint32_t khz = pixclk_khz_, pixel_hz = khz * 1000;
         const sc_core::sc_time t0 = sc_core::sc_time_stamp();
         const sc_core::sc_time t_end = t0 + pixel_time(h_total * v_total, khz);
-        harris::image555 img(w, h);
+        // A member, not a local: this thread never returns, and its locals would never be freed.
+        if (img_.width != w || img_.height != h) img_ = harris::image555(w, h);
+        harris::image555& img = img_;
         bool ok = true;
         scanning_ = true;
         for (uint32_t y = 0; y < h && ok; ++y) {

@@ -44,6 +44,7 @@ private:
     bool pending_ = false, presenting_ = false, scanning_ = false;
     uint64_t scans_ = 0, presented_ = 0;
     std::vector<uint8_t> row_;
+    harris::image555 img_;
     sc_core::sc_event wake_ev_, irq_ev_;
 };
 
