@@ -32,30 +32,74 @@ inline int32_t sign_extend15(uint64_t v) { return int32_t(v ^ 0x4000u) - 0x4000;
 
 }  // namespace
 
+// Field pixels move eight bytes at a time: a value of at most 57 bits at any bit
+// offset lies inside the 8 bytes from its first byte. The last pixels, whose 8-byte
+// window would run past the field, take the exact-length path.
+namespace {
+
+inline uint64_t load8(const uint8_t* p) {
+    uint64_t w;
+    std::memcpy(&w, p, 8);
+    return w;
+}
+inline void store8(uint8_t* p, uint64_t w) { std::memcpy(p, &w, 8); }
+
+template <unsigned Bits>
+inline std::size_t fast_count(std::size_t n) {
+    // pixel i is fast when its first byte + 8 <= field bytes
+    const std::size_t bytes = (n * Bits + 7) / 8;
+    std::size_t i = n;
+    while (i > 0 && ((i - 1) * Bits) / 8 + 8 > bytes) --i;
+    return i;
+}
+
+}  // namespace
+
 void pack_raw(const uint16_t* px, std::size_t n, uint8_t* out) {
     std::memset(out, 0, packed_bytes(uint32_t(n), raw_bits));
-    for (std::size_t i = 0; i < n; ++i) put_bits(out, i * 15, px[i] & 0x7FFF, 15);
+    const std::size_t fast = fast_count<15>(n);
+    for (std::size_t i = 0; i < fast; ++i) {
+        const uint64_t pos = i * 15;
+        uint8_t* p = out + pos / 8;
+        store8(p, load8(p) | (uint64_t(px[i] & 0x7FFF) << (pos % 8)));
+    }
+    for (std::size_t i = fast; i < n; ++i) put_bits(out, i * 15, px[i] & 0x7FFF, 15);
 }
 
 void unpack_raw(const uint8_t* in, std::size_t n, uint16_t* px) {
-    for (std::size_t i = 0; i < n; ++i) px[i] = uint16_t(get_bits(in, i * 15, 15));
+    const std::size_t fast = fast_count<15>(n);
+    for (std::size_t i = 0; i < fast; ++i) {
+        const uint64_t pos = i * 15;
+        px[i] = uint16_t((load8(in + pos / 8) >> (pos % 8)) & 0x7FFF);
+    }
+    for (std::size_t i = fast; i < n; ++i) px[i] = uint16_t(get_bits(in, i * 15, 15));
 }
 
 bool pack_sogp(const int32_t* xx, const int32_t* yy, const int32_t* xy, std::size_t n, uint8_t* out) {
     std::memset(out, 0, packed_bytes(uint32_t(n), sogp_bits));
     bool fits = true;
+    const std::size_t fast = fast_count<45>(n);
     for (std::size_t i = 0; i < n; ++i) {
-        for (int32_t v : {xx[i], yy[i], xy[i]}) fits &= v >= -16384 && v <= 16383;
+        fits &= xx[i] >= -16384 && xx[i] <= 16383 && yy[i] >= -16384 && yy[i] <= 16383 && xy[i] >= -16384 &&
+                xy[i] <= 16383;
         const uint64_t word = (uint64_t(uint32_t(xx[i]) & 0x7FFF)) | (uint64_t(uint32_t(yy[i]) & 0x7FFF) << 15) |
                               (uint64_t(uint32_t(xy[i]) & 0x7FFF) << 30);
-        put_bits(out, i * 45, word, 45);
+        const uint64_t pos = i * 45;
+        if (i < fast) {
+            uint8_t* p = out + pos / 8;
+            store8(p, load8(p) | (word << (pos % 8)));
+        } else {
+            put_bits(out, pos, word, 45);
+        }
     }
     return fits;
 }
 
 void unpack_sogp(const uint8_t* in, std::size_t n, int32_t* xx, int32_t* yy, int32_t* xy) {
+    const std::size_t fast = fast_count<45>(n);
     for (std::size_t i = 0; i < n; ++i) {
-        const uint64_t w = get_bits(in, i * 45, 45);
+        const uint64_t pos = i * 45;
+        const uint64_t w = i < fast ? (load8(in + pos / 8) >> (pos % 8)) & ((uint64_t{1} << 45) - 1) : get_bits(in, pos, 45);
         xx[i] = sign_extend15(w & 0x7FFF);
         yy[i] = sign_extend15((w >> 15) & 0x7FFF);
         xy[i] = sign_extend15((w >> 30) & 0x7FFF);
