@@ -37,7 +37,8 @@ std::unique_ptr<hvp::frame_source> still(const cv::Mat& m, uint64_t frames = 1) 
 
 // Time of n PCLK periods: n x 1e12 x divider / (XCLK x PLL) ps, rounded down.
 sc_time pclk(uint64_t n, uint64_t divider = 2, uint64_t pll = 4, uint64_t xclk = 24000000) {
-    return sc_time(double(n * divider * 1000000000000ull / (xclk * pll)), SC_PS);
+    const unsigned __int128 ps = static_cast<unsigned __int128>(n) * divider * 1000000000000ull / (xclk * pll);
+    return sc_time(double(static_cast<uint64_t>(ps)), SC_PS);
 }
 constexpr uint64_t line = 1568, frame = 1568 * 510;
 // HREF of row r (full VGA window) ends 1280 PCLK into line 22 + r.
