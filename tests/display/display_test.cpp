@@ -125,8 +125,15 @@ TEST(ch7301c, init_sequence_brings_it_up) {
         EXPECT_EQ(b.drv.read_reg(dvi::i2c_address, dvi::PM), 0xC0);
         EXPECT_EQ(b.drv.read_reg(dvi::i2c_address, dvi::TPF), 0x60);
         EXPECT_EQ(b.encoder.config_problem(25000000), "");
-        // The same PLL values do not fit a pixel clock above 65 MHz.
+        // The same PLL values do not fit a pixel clock above 65 MHz...
         EXPECT_NE(b.encoder.config_problem(108000000).find("register 0x33"), std::string::npos);
+        // ...the sequence for those does, up to 165 MHz, and no longer fits 25 MHz.
+        const std::pair<uint8_t, uint8_t> high[] = {{dvi::TPCP, 0x06}, {dvi::TPD, 0x26}, {dvi::TPF, 0xA0}};
+        for (const auto& [r, v] : high) ASSERT_TRUE(b.drv.write_reg(dvi::i2c_address, r, v));
+        EXPECT_EQ(b.encoder.config_problem(108000000), "");
+        EXPECT_EQ(b.encoder.config_problem(165000000), "");
+        EXPECT_NE(b.encoder.config_problem(166000000).find("outside the CH7301C's range"), std::string::npos);
+        EXPECT_NE(b.encoder.config_problem(25000000).find("register 0x33 (TPCP, DVI PLL) = 0x06"), std::string::npos);
     });
 }
 
