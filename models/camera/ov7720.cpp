@@ -193,11 +193,22 @@ void ov7720::run() {
         row_end_.resize(win.h);
         for (unsigned r = 0; r < win.h; ++r)
             row_end_[r] = t0 + pclk_time(uint64_t(first_active_line + win.y + r) * pclk_per_line + 2ull * (win.x + win.w));
-        if (active && !prepare_frame(win, rgb565)) {
-            active = false;
-            done_ = true;
-            SC_REPORT_INFO(msg, (std::string(name()) + ": " + source_->describe() + " has no frame left").c_str());
-            source_done_.notify(sc_core::SC_ZERO_TIME);
+        if (active) {
+            bool have = false;
+            std::string failure;
+            try {
+                have = prepare_frame(win, rgb565);
+            } catch (const std::exception& e) {
+                failure = e.what();  // a file gone or a video that stops decoding mid-run
+            }
+            if (!have) {
+                active = false;
+                done_ = true;
+                source_done_.notify(sc_core::SC_ZERO_TIME);
+                const std::string m = std::string(name()) + ": " + source_->describe();
+                if (failure.empty()) SC_REPORT_INFO(msg, (m + " has no frame left").c_str());
+                else SC_REPORT_ERROR(msg, (m + ": " + failure + "; the sensor stops").c_str());
+            }
         }
         if (!active) {
             wait_until(t_end);

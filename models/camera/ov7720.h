@@ -54,7 +54,9 @@ public:
 
     uint64_t frames_sent() const { return frames_sent_; }
     frame_source& source() { return *source_; }
-    // Notified once the source has no frame left (the sensor then stays dark).
+    // Notified once the source has no frame left (the sensor then stays dark). A
+    // source that fails mid-run (a file gone, a video that stops decoding) raises
+    // SC_REPORT_ERROR naming it, which by default ends the simulation.
     const sc_core::sc_event& source_done() const { return source_done_; }
     // Writes to registers the model does not implement, in order (they are logged too).
     const std::vector<std::pair<uint8_t, uint8_t>>& unimplemented_writes() const { return ignored_writes_; }

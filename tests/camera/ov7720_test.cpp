@@ -266,6 +266,25 @@ TEST(ov7720, a_finite_source_ends_and_the_sensor_goes_dark) {
     expect_frame(b.rec, 1, false, [&](unsigned r, unsigned c) { return word555(frames[1].at<cv::Vec3b>(r, c)); });
 }
 
+TEST(ov7720, a_source_failing_mid_run_is_an_error_naming_it_and_the_sensor_stops) {
+    struct failing : hvp::frame_source {
+        cv::Mat pic = random_picture();
+        uint64_t frame_count() const override { return 5; }
+        cv::Mat frame(uint64_t n) override {
+            if (n == 1) throw hvp::frame_source_error("shot_0001.png: not a picture OpenCV can read");
+            return pic;
+        }
+        std::string describe() const override { return "folder shots"; }
+    };
+    bench b("b", std::make_unique<failing>());
+    b.sensor.write_register(ov::COM7, ov::COM7_VGA_RGB555);
+    hvp::testing::expect_reports expect;
+    hvp::testing::run([&] { wait(pclk(3 * frame)); });
+    EXPECT_TRUE(hvp::testing::reported("b.sensor: folder shots: shot_0001.png: not a picture OpenCV can read"));
+    EXPECT_EQ(b.sensor.frames_sent(), 1u);
+    EXPECT_EQ(b.rec.starts.size(), 1u);
+}
+
 TEST(ov7720, unmodelled_formats_warn_and_give_no_output) {
     bench b("b", still(random_picture()));
     hvp::testing::expect_reports expect;
