@@ -3,6 +3,8 @@
 
 #include "imaging/rgb555.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include <sstream>
 
 namespace hvp {
@@ -154,9 +156,9 @@ bool ov7720::prepare_frame(const window& win, bool rgb565) {
         }
         pic = imaging::fit_to(pic, width, height);
     }
+    if (pic.channels() == 1) cv::cvtColor(pic, pic, cv::COLOR_GRAY2BGR);
+    if (pic.channels() == 4) cv::cvtColor(pic, pic, cv::COLOR_BGRA2BGR);
     const harris::image555 img = imaging::to_rgb555(pic);  // c8 >> 3, exactly
-    cv::Mat bgr;
-    if (rgb565) bgr = pic.channels() == 3 ? pic : cv::Mat();
     for (unsigned r = 0; r < win.h; ++r) {
         // Flip and mirror act on the array readout, so on the whole window.
         const unsigned sr = (com3 & COM3_VFLIP) ? height - 1 - (win.y + r) : win.y + r;
@@ -164,8 +166,8 @@ bool ov7720::prepare_frame(const window& win, bool rgb565) {
             const unsigned sc = (com3 & COM3_MIRROR) ? width - 1 - (win.x + c) : win.x + c;
             uint16_t p = img.at(sr, sc);
             if (rgb565) {
-                // Green keeps 6 bits: g8 >> 2, from the 8-bit picture when it has 3 channels.
-                const unsigned g6 = bgr.empty() ? (harris::green5(p) << 1) : (bgr.at<cv::Vec3b>(sr, sc)[1] >> 2);
+                // Green keeps 6 bits: g8 >> 2.
+                const unsigned g6 = pic.at<cv::Vec3b>(sr, sc)[1] >> 2;
                 p = uint16_t(harris::red5(p) << 11 | g6 << 5 | harris::blue5(p));
             }
             words_[std::size_t(r) * win.w + c] = p;
