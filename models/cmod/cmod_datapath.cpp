@@ -86,7 +86,10 @@ void cmod_datapath::write_ctrl(uint32_t v) {
 
 // In the sensor's process: queue the row; the capture thread moves it.
 void cmod_datapath::on_row(unsigned camera, unsigned br, const camera_driver::row_info& info) {
-    if (!armed_[camera]) return;  // not capturing: the driver keeps the row until firmware takes it
+    // Outside a capture the driver keeps its rows (the firmware may take them itself).
+    // During one, every row is taken: those of the captured frame are copied, the rest
+    // (a camera that has finished its image while the other has not) are released.
+    if (!(status_ & cmod_regs::STATUS_CAPTURING)) return;
     rows_.push_back({camera, br, info});
     row_ev_.notify(SC_ZERO_TIME);
 }

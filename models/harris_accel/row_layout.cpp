@@ -6,103 +6,104 @@
 namespace hvp::layout {
 namespace {
 
-// Writes `bits` (<= 57) low bits of v at bit position pos of out; the bytes it
-// touches beyond the value keep their other bits.
-inline void put_bits(uint8_t* out, uint64_t pos, uint64_t v, unsigned bits) {
-    uint8_t* p = out + pos / 8;
-    const unsigned shift = pos % 8;
-    const unsigned nbytes = (shift + bits + 7) / 8;
-    uint64_t word = 0;
-    std::memcpy(&word, p, nbytes);
-    const uint64_t mask = ((uint64_t{1} << bits) - 1) << shift;
-    word = (word & ~mask) | ((v << shift) & mask);
-    std::memcpy(p, &word, nbytes);
-}
-
-inline uint64_t get_bits(const uint8_t* in, uint64_t pos, unsigned bits) {
-    const uint8_t* p = in + pos / 8;
-    const unsigned shift = pos % 8;
-    const unsigned nbytes = (shift + bits + 7) / 8;
-    uint64_t word = 0;
-    std::memcpy(&word, p, nbytes);
-    return (word >> shift) & ((uint64_t{1} << bits) - 1);
-}
-
 inline int32_t sign_extend15(uint64_t v) { return int32_t(v ^ 0x4000u) - 0x4000; }
 
 }  // namespace
 
-// Field pixels move eight bytes at a time: a value of at most 57 bits at any bit
-// offset lies inside the 8 bytes from its first byte. The last pixels, whose 8-byte
-// window would run past the field, take the exact-length path.
+// The fields stream through a 64-bit accumulator: a writer appends `bits` at a
+// time and stores whole 32-bit words, a reader loads 32-bit words as it needs them,
+// so a row costs a shift and an or a pixel. (Little-endian host, as the layout.)
 namespace {
 
-inline uint64_t load8(const uint8_t* p) {
-    uint64_t w;
-    std::memcpy(&w, p, 8);
-    return w;
-}
-inline void store8(uint8_t* p, uint64_t w) { std::memcpy(p, &w, 8); }
+class bit_writer {
+public:
+    explicit bit_writer(uint8_t* out) : out_(out) {}
+    inline void put(uint64_t v, unsigned bits) {  // bits <= 32
+        acc_ |= v << n_;
+        n_ += bits;
+        if (n_ >= 32) {
+            const uint32_t w = uint32_t(acc_);
+            std::memcpy(out_, &w, 4);
+            out_ += 4;
+            acc_ >>= 32;
+            n_ -= 32;
+        }
+    }
+    void flush() {  // the last partial word, byte by byte (never past the field)
+        for (; n_ > 0; n_ = n_ > 8 ? n_ - 8 : 0, acc_ >>= 8) *out_++ = uint8_t(acc_);
+    }
 
-template <unsigned Bits>
-inline std::size_t fast_count(std::size_t n) {
-    // pixel i is fast when its first byte + 8 <= field bytes
-    const std::size_t bytes = (n * Bits + 7) / 8;
-    std::size_t i = n;
-    while (i > 0 && ((i - 1) * Bits) / 8 + 8 > bytes) --i;
-    return i;
-}
+private:
+    uint8_t* out_;
+    uint64_t acc_ = 0;
+    unsigned n_ = 0;
+};
+
+class bit_reader {
+public:
+    bit_reader(const uint8_t* in, std::size_t bytes) : in_(in), end_(in + bytes) {}
+    inline uint64_t get(unsigned bits) {  // bits <= 32
+        if (n_ < bits) {
+            uint64_t w = 0;
+            const std::size_t left = std::size_t(end_ - in_);
+            if (left >= 4) {
+                uint32_t x;
+                std::memcpy(&x, in_, 4);
+                w = x;
+                in_ += 4;
+            } else {
+                for (std::size_t i = 0; i < left; ++i) w |= uint64_t(in_[i]) << (8 * i);
+                in_ = end_;
+            }
+            acc_ |= w << n_;
+            n_ += 32;
+        }
+        const uint64_t v = acc_ & ((uint64_t{1} << bits) - 1);
+        acc_ >>= bits;
+        n_ -= bits;
+        return v;
+    }
+
+private:
+    const uint8_t* in_;
+    const uint8_t* end_;
+    uint64_t acc_ = 0;
+    unsigned n_ = 0;
+};
 
 }  // namespace
 
 void pack_raw(const uint16_t* px, std::size_t n, uint8_t* out) {
-    std::memset(out, 0, packed_bytes(uint32_t(n), raw_bits));
-    const std::size_t fast = fast_count<15>(n);
-    for (std::size_t i = 0; i < fast; ++i) {
-        const uint64_t pos = i * 15;
-        uint8_t* p = out + pos / 8;
-        store8(p, load8(p) | (uint64_t(px[i] & 0x7FFF) << (pos % 8)));
-    }
-    for (std::size_t i = fast; i < n; ++i) put_bits(out, i * 15, px[i] & 0x7FFF, 15);
+    bit_writer w(out);
+    for (std::size_t i = 0; i < n; ++i) w.put(px[i] & 0x7FFF, 15);
+    w.flush();
 }
 
 void unpack_raw(const uint8_t* in, std::size_t n, uint16_t* px) {
-    const std::size_t fast = fast_count<15>(n);
-    for (std::size_t i = 0; i < fast; ++i) {
-        const uint64_t pos = i * 15;
-        px[i] = uint16_t((load8(in + pos / 8) >> (pos % 8)) & 0x7FFF);
-    }
-    for (std::size_t i = fast; i < n; ++i) px[i] = uint16_t(get_bits(in, i * 15, 15));
+    bit_reader r(in, packed_bytes(uint32_t(n), raw_bits));
+    for (std::size_t i = 0; i < n; ++i) px[i] = uint16_t(r.get(15));
 }
 
 bool pack_sogp(const int32_t* xx, const int32_t* yy, const int32_t* xy, std::size_t n, uint8_t* out) {
-    std::memset(out, 0, packed_bytes(uint32_t(n), sogp_bits));
+    bit_writer w(out);
     bool fits = true;
-    const std::size_t fast = fast_count<45>(n);
     for (std::size_t i = 0; i < n; ++i) {
         fits &= xx[i] >= -16384 && xx[i] <= 16383 && yy[i] >= -16384 && yy[i] <= 16383 && xy[i] >= -16384 &&
                 xy[i] <= 16383;
-        const uint64_t word = (uint64_t(uint32_t(xx[i]) & 0x7FFF)) | (uint64_t(uint32_t(yy[i]) & 0x7FFF) << 15) |
-                              (uint64_t(uint32_t(xy[i]) & 0x7FFF) << 30);
-        const uint64_t pos = i * 45;
-        if (i < fast) {
-            uint8_t* p = out + pos / 8;
-            store8(p, load8(p) | (word << (pos % 8)));
-        } else {
-            put_bits(out, pos, word, 45);
-        }
+        w.put(uint32_t(xx[i]) & 0x7FFF, 15);
+        w.put(uint32_t(yy[i]) & 0x7FFF, 15);
+        w.put(uint32_t(xy[i]) & 0x7FFF, 15);
     }
+    w.flush();
     return fits;
 }
 
 void unpack_sogp(const uint8_t* in, std::size_t n, int32_t* xx, int32_t* yy, int32_t* xy) {
-    const std::size_t fast = fast_count<45>(n);
+    bit_reader r(in, packed_bytes(uint32_t(n), sogp_bits));
     for (std::size_t i = 0; i < n; ++i) {
-        const uint64_t pos = i * 45;
-        const uint64_t w = i < fast ? (load8(in + pos / 8) >> (pos % 8)) & ((uint64_t{1} << 45) - 1) : get_bits(in, pos, 45);
-        xx[i] = sign_extend15(w & 0x7FFF);
-        yy[i] = sign_extend15((w >> 15) & 0x7FFF);
-        xy[i] = sign_extend15((w >> 30) & 0x7FFF);
+        xx[i] = sign_extend15(r.get(15));
+        yy[i] = sign_extend15(r.get(15));
+        xy[i] = sign_extend15(r.get(15));
     }
 }
 
