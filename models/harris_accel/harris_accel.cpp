@@ -123,7 +123,7 @@ uint64_t harris_accel::to_clocks_ceil(const sc_time& t) const {
 }
 
 bool harris_accel::transfer(tlm::tlm_command cmd, uint64_t addr, uint8_t* data, uint32_t len, uint64_t at,
-                            uint64_t& done, const std::vector<sc_time>* ready, phase_stats& st) {
+                            uint64_t& done, std::vector<sc_time>* ready, phase_stats& st) {
     tlm::tlm_generic_payload tx;
     paced_transfer pacing;
     tx.set_command(cmd);
@@ -134,12 +134,15 @@ bool harris_accel::transfer(tlm::tlm_command cmd, uint64_t addr, uint8_t* data, 
     tx.set_byte_enable_ptr(nullptr);
     tx.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
     if (ready) {
-        pacing.ready = *ready;
+        pacing.ready.swap(*ready);  // lent to the extension for the call, given back below
         tx.set_extension(&pacing);
     }
     sc_time delay = clock_cycles(at);
     mem->b_transport(tx, delay);
-    if (ready) tx.clear_extension(&pacing);
+    if (ready) {
+        tx.clear_extension(&pacing);
+        pacing.ready.swap(*ready);
+    }
     ++st.transactions;
     (cmd == tlm::TLM_READ_COMMAND ? st.bytes_read : st.bytes_written) += len;
     if (!tx.is_response_ok()) {
@@ -186,7 +189,7 @@ bool harris_accel::run_shared(const job& j, phase_stats& st) {
     harris::params p;
     p.threshold = j.threshold;
 
-    std::vector<uint8_t> in(sh.in_bytes), out(std::max(1u, sh.out_bytes));
+    std::vector<uint8_t> in(sh.in_bytes);
     std::vector<uint16_t> px(w);
     std::vector<int32_t> xx(w), yy(w), xy(w);
     std::vector<uint32_t> cm(w);
@@ -194,19 +197,26 @@ bool harris_accel::run_shared(const job& j, phase_stats& st) {
     const uint64_t row_addr0 = j.base;
     auto row_addr = [&](uint32_t r) { return row_addr0 + uint64_t(r) * j.stride; };
 
-    // Output rows the stage emits, waiting for their write slot.
+    // Output rows the stage emits, waiting for their write slot (buffers reused).
     std::deque<std::pair<int, std::vector<uint8_t>>> emitted;
+    std::vector<std::vector<uint8_t>> spare_out;
+    auto out_buffer = [&] {
+        if (spare_out.empty()) return std::vector<uint8_t>(sh.out_bytes);
+        std::vector<uint8_t> b = std::move(spare_out.back());
+        spare_out.pop_back();
+        return b;
+    };
     bool widths_ok = true;
     harris::sogp_stage sogp(w, p);
     harris::cm_stage cms(w, p);
     harris::nms_stage nms(w, p);
     const harris::sogp_row_sink on_sogp = [&](int row, const harris::sogp_row& v) {
-        std::vector<uint8_t> packed(sh.out_bytes);
+        std::vector<uint8_t> packed = out_buffer();
         widths_ok &= layout::pack_sogp(v.xx, v.yy, v.xy, w, packed.data());
         emitted.emplace_back(row, std::move(packed));
     };
     const harris::cm_row_sink on_cm = [&](int row, const uint32_t* v) {
-        std::vector<uint8_t> packed(sh.out_bytes);
+        std::vector<uint8_t> packed = out_buffer();
         layout::pack_cm(v, w, packed.data());
         emitted.emplace_back(row, std::move(packed));
     };
@@ -254,36 +264,41 @@ bool harris_accel::run_shared(const job& j, phase_stats& st) {
                         nullptr, st);
     };
     // Reads for rows not yet fed are issued ahead; the data of row i is fed in order.
-    std::vector<std::vector<uint8_t>> pending_in(h);
+    // Rows read but not yet fed wait in the slot of their feeding BRs.
+    std::vector<std::vector<uint8_t>> slot_data(slots, std::vector<uint8_t>(sh.in_bytes));
+    std::vector<char> read_issued(h, 0);
     auto issue_read = [&](uint32_t i, uint64_t at) {
-        if (!read_row(i, at)) return false;
-        pending_in[i] = in;
-        return true;
+        in.swap(slot_data[i % slots]);
+        const bool ok = read_row(i, at);
+        in.swap(slot_data[i % slots]);
+        read_issued[i] = 1;
+        return ok;
     };
     auto feed_row = [&](uint32_t i) {
-        in.swap(pending_in[i]);
+        in.swap(slot_data[i % slots]);
         feed(i);
-        std::vector<uint8_t>().swap(pending_in[i]);
+        in.swap(slot_data[i % slots]);
     };
-    auto write_emitted = [&](uint64_t at, uint64_t ready_base_clocks, bool paced, uint64_t& done) {
+    // When each 256-bit data buffer of a row is full: depth + the pixels it holds.
+    std::vector<sc_time> ready;
+    if (sh.out_bytes) {
+        const unsigned bursts = (sh.out_bytes + layout::burst_bytes - 1) / layout::burst_bytes;
+        for (unsigned k = 0; k < bursts; ++k) {
+            const uint64_t px_done =
+                std::min<uint64_t>(w, (uint64_t(k + 1) * timing_.data_buffer_bits + sh.out_bits - 1) / sh.out_bits);
+            ready.push_back(clock_cycles(sh.depth + px_done));
+        }
+    }
+    auto write_emitted = [&](uint64_t at, bool paced, uint64_t& done) {
         done = at;
         while (!emitted.empty()) {
             auto& [row, data] = emitted.front();
-            std::vector<sc_time> ready;
-            if (paced) {
-                const unsigned bursts = (sh.out_bytes + layout::burst_bytes - 1) / layout::burst_bytes;
-                ready.reserve(bursts);
-                for (unsigned k = 0; k < bursts; ++k) {
-                    const uint64_t px_done =
-                        std::min<uint64_t>(w, (uint64_t(k + 1) * timing_.data_buffer_bits + sh.out_bits - 1) / sh.out_bits);
-                    ready.push_back(clock_cycles(ready_base_clocks + px_done));
-                }
-            }
             uint64_t d = 0;
             if (!transfer(tlm::TLM_WRITE_COMMAND, row_addr(uint32_t(row)) + sh.out_offset, data.data(), sh.out_bytes, at, d,
                           paced ? &ready : nullptr, st))
                 return false;
             done = std::max(done, d);
+            spare_out.push_back(std::move(data));
             emitted.pop_front();
         }
         return true;
@@ -299,7 +314,7 @@ bool harris_accel::run_shared(const job& j, phase_stats& st) {
     uint32_t next_fed = 0;
     for (; next_fed + 1 < first_rows; ++next_fed) feed_row(next_fed);  // rows before the first full window
     uint64_t border_done = 0;
-    if (sh.out_bytes && !write_emitted(0, 0, false, border_done)) return false;  // top zero rows
+    if (sh.out_bytes && !write_emitted(0, false, border_done)) return false;  // top zero rows
 
     uint64_t pipeline_free = 0, last_write_done = 0;
     const uint64_t buffer_fill = sh.out_bits ? (timing_.data_buffer_bits + sh.out_bits - 1) / sh.out_bits : 0;
@@ -318,7 +333,7 @@ bool harris_accel::run_shared(const job& j, phase_stats& st) {
         ++st.rows;
         if (sh.out_bytes) {
             uint64_t write_done = 0;
-            if (!write_emitted(start, sh.depth, true, write_done)) return false;
+            if (!write_emitted(start, true, write_done)) return false;
             last_write_done = std::max(last_write_done, write_done);
             // One data buffer: the next row's first full buffer (depth + buffer_fill
             // clocks into it) cannot leave before this row's last one has gone.
@@ -337,7 +352,7 @@ bool harris_accel::run_shared(const job& j, phase_stats& st) {
     // Rows that never made a full window (tiny frames) are still fed, then the
     // bottom border rows come out.
     for (; next_fed < h; ++next_fed) {
-        if (pending_in[next_fed].empty() && !issue_read(next_fed, pipeline_free)) return false;
+        if (!read_issued[next_fed] && !issue_read(next_fed, pipeline_free)) return false;
         feed_row(next_fed);
     }
     switch (j.phase) {
@@ -348,7 +363,7 @@ bool harris_accel::run_shared(const job& j, phase_stats& st) {
     uint64_t end = std::max({pipeline_free, border_done, last_write_done});
     if (sh.out_bytes) {
         uint64_t d = 0;
-        if (!write_emitted(pipeline_free, 0, false, d)) return false;
+        if (!write_emitted(pipeline_free, false, d)) return false;
         end = std::max(end, d);
     }
     st.final_writes = end - pipeline_free;

@@ -83,7 +83,7 @@ private:
     // One timed DDR2 transfer issued `at` clocks after the phase started; returns the
     // clock at which it completes, or false on an error response.
     bool transfer(tlm::tlm_command cmd, uint64_t addr, uint8_t* data, uint32_t len, uint64_t at, uint64_t& done,
-                  const std::vector<sc_core::sc_time>* ready, phase_stats& st);
+                  std::vector<sc_core::sc_time>* ready, phase_stats& st);
     uint64_t to_clocks_ceil(const sc_core::sc_time& t) const;
     void store_corner(unsigned image, const harris::corner& c, phase_stats& st);
     void fail(uint32_t code, const std::string& why);
