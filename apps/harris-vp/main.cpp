@@ -14,6 +14,7 @@
 #include <boost/program_options.hpp>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -211,4 +212,11 @@ int sc_main(int argc, char** argv) {
     std::ofstream(fs::path(o.out) / "report.json") << report.json();
     if (!o.quiet) std::cout << report.table() << "outputs in " << o.out << "/\n";
     return 0;
+}
+
+// Our own entry point, so that the SystemC banner stays out of harris-vp's output
+// (SystemC prints it while it starts, before sc_main, unless told not to).
+int main(int argc, char** argv) {
+    ::setenv("SC_COPYRIGHT_MESSAGE", "DISABLE", 0);
+    return sc_core::sc_elab_and_sim(argc, argv);
 }
