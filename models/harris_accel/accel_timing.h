@@ -25,9 +25,18 @@ struct accel_timing {
     unsigned columns_per_clock = 1;
     // Output data buffers of 256 bits, written to DDR2 only when full (paper, IV).
     unsigned data_buffer_bits = 256;
-    // The pipeline empties at the end of each row before the next row enters: the
-    // paper's SOGP time, 3.12 ms an image = 312,000 clocks, decodes as rows x (640 + 10).
-    bool drain_per_row = true;
+    // Whether a module's pipeline empties at the end of each row before the next row
+    // enters (true), or takes the next row's first column right after the last one
+    // (false: the row change then falls in the border columns, whose outputs are zero
+    // anyway, and the pipeline drains once at the end of the phase). Read from the
+    // paper's Table II:
+    //  - SOGP: 3.12 ms an image = 312,000 clocks = 480 x (640 + 10): a drain each row;
+    //  - CM: 99.24 % occupancy leaves about 2,300 idle clocks an image, fewer than the
+    //    476 x 11 a drain each row would cost: its rows stream back to back;
+    //  - NMS: 308,500 clocks = 474 rows x (640 + 6) + the fill of its first 7 rows: drains.
+    bool sogp_drains_per_row = true;
+    bool cm_drains_per_row = false;
+    bool nms_drains_per_row = true;
     // Widest row the feeding BRs hold (a RAMB36 of 16-bit words holds 2304 pixels;
     // the DDR2 row layout limits the width to what fits one 8 KB row).
     unsigned max_width = 704;

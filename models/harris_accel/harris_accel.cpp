@@ -18,14 +18,17 @@ struct phase_shape {
     unsigned window;        // rows the module's window spans
     unsigned brs_per_row;   // 16-bit feeding BRs one input row occupies
     unsigned depth;
+    bool drains;            // the pipeline empties after each row (accel_timing.h)
     unsigned in_offset, in_bytes, out_offset, out_bytes, out_bits;
 };
 
 phase_shape shape_of(uint32_t phase, const layout::row_layout& l, const accel_timing& t) {
     switch (phase) {
-    case accel_regs::PHASE_SOGP: return {5, 1, t.sogp_depth, l.raw_offset, l.raw_bytes, l.sogp_offset, l.sogp_bytes, 45};
-    case accel_regs::PHASE_CM: return {5, 3, t.cm_depth, l.sogp_offset, l.sogp_bytes, l.cm_offset, l.cm_bytes, 32};
-    default: return {7, 2, t.nms_depth, l.cm_offset, l.cm_bytes, 0, 0, 0};
+    case accel_regs::PHASE_SOGP:
+        return {5, 1, t.sogp_depth, t.sogp_drains_per_row, l.raw_offset, l.raw_bytes, l.sogp_offset, l.sogp_bytes, 45};
+    case accel_regs::PHASE_CM:
+        return {5, 3, t.cm_depth, t.cm_drains_per_row, l.sogp_offset, l.sogp_bytes, l.cm_offset, l.cm_bytes, 32};
+    default: return {7, 2, t.nms_depth, t.nms_drains_per_row, l.cm_offset, l.cm_bytes, 0, 0, 0};
     }
 }
 
@@ -327,9 +330,9 @@ bool harris_accel::run_shared(const job& j, phase_stats& st) {
         if (need + 1 < h && !issue_read(need + 1, start)) return false;  // the spare BR fills meanwhile
         feed_row(need);
         next_fed = need + 1;
-        uint64_t row_end = start + uint64_t(w) / timing_.columns_per_clock + (timing_.drain_per_row ? sh.depth : 0);
+        uint64_t row_end = start + uint64_t(w) / timing_.columns_per_clock + (sh.drains ? sh.depth : 0);
         st.pixels += w / timing_.columns_per_clock;
-        st.drain += timing_.drain_per_row ? sh.depth : 0;
+        st.drain += sh.drains ? sh.depth : 0;
         ++st.rows;
         if (sh.out_bytes) {
             uint64_t write_done = 0;
@@ -345,7 +348,7 @@ bool harris_accel::run_shared(const job& j, phase_stats& st) {
         }
         pipeline_free = row_end;
     }
-    if (!timing_.drain_per_row) {  // drain once at the very end
+    if (!sh.drains) {  // drain once at the very end
         pipeline_free += sh.depth;
         st.drain += sh.depth;
     }
@@ -405,7 +408,13 @@ bool harris_accel::run_dedicated(const job& j, phase_stats& st) {
         sogp.push_row(px.data(), w, on_sogp);
         std::vector<uint8_t>().swap(raw[i]);
     };
-    const unsigned depth = std::max({timing_.sogp_depth, timing_.cm_depth, timing_.nms_depth});
+    // A slot lasts the columns plus the longest drain of the modules that drain each
+    // row; a module that streams rows back to back drains once, after the last slot.
+    const accel_timing& tm = timing_;
+    const unsigned depth = std::max({tm.sogp_drains_per_row ? tm.sogp_depth : 0u, tm.cm_drains_per_row ? tm.cm_depth : 0u,
+                                     tm.nms_drains_per_row ? tm.nms_depth : 0u});
+    const unsigned final_drain = std::max({tm.sogp_drains_per_row ? 0u : tm.sogp_depth, tm.cm_drains_per_row ? 0u : tm.cm_depth,
+                                           tm.nms_drains_per_row ? 0u : tm.nms_depth});
     const uint64_t columns = w / timing_.columns_per_clock;
     const uint64_t slot = columns + depth;
 
@@ -430,9 +439,9 @@ bool harris_accel::run_dedicated(const job& j, phase_stats& st) {
     cms.end_frame(on_cm);
     nms.end_frame();
     const uint64_t slots = st.rows + 2 + 3;
-    t += 5 * slot;
+    t += 5 * slot + final_drain;
     st.pixels = slots * columns;
-    st.drain = slots * depth;
+    st.drain = slots * depth + final_drain;
     st.cycles = t;
     st.overflow = sogp.overflow().total() + cms.overflow().total();
     return true;

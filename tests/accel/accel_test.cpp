@@ -146,7 +146,8 @@ TEST(accel, a_memory_error_ends_the_phase_with_an_error) {
 }
 
 // With a memory that costs nothing, a phase is its rows times (columns + depth):
-// rows whose window fits, the pipeline draining after each.
+// rows whose window fits, the pipeline draining after each (SOGP, NMS), or its rows
+// back to back and one drain at the end (CM).
 TEST(accel, timing_with_free_memory_is_rows_times_width_plus_depth) {
     bench b("b");
     hvp::testing::run([&] {
@@ -155,7 +156,8 @@ TEST(accel, timing_with_free_memory_is_rows_times_width_plus_depth) {
         EXPECT_EQ(b.run(PHASE_SOGP), 5u * (16 + 10));  // rows 2..6
         EXPECT_EQ(b.accel.last_stats().pixels, 5u * 16);
         EXPECT_EQ(b.accel.last_stats().drain, 5u * 10);
-        EXPECT_EQ(b.run(PHASE_CM), 5u * (16 + 11));
+        // CM streams its rows back to back and drains once at the end (accel_timing.h).
+        EXPECT_EQ(b.run(PHASE_CM), 5u * 16 + 11);
         EXPECT_EQ(b.run(PHASE_NMS), 3u * (16 + 6));   // rows 3..5
     });
 }
@@ -281,7 +283,8 @@ TEST(accel, more_corners_than_the_coordinate_br_holds_are_counted) {
 }
 
 // The first option: one pass over the raw rows; rows 4 .. H-1 each take a slot of
-// width + the deepest pipeline (11), then 5 slots while CM and NMS catch up.
+// width + the deepest pipeline that drains each row (SOGP's 10), then 5 slots while
+// CM and NMS catch up, then CM's one drain (11).
 TEST(accel, dedicated_architecture_runs_the_modules_at_once) {
     bench b("b", hvp::accel_arch::dedicated);
     const auto img = blocks(40, 30, 5);
@@ -291,7 +294,7 @@ TEST(accel, dedicated_architecture_runs_the_modules_at_once) {
         b.setup(40, 30, 0, 500);
         clocks = b.run(phase(hvp::harris_accel::PHASE_ALL), 0);
     });
-    EXPECT_EQ(clocks, (26u + 5u) * (40 + 11));
+    EXPECT_EQ(clocks, (26u + 5u) * (40 + 10) + 11);
     EXPECT_EQ(b.accel.feeding_br_count(), 40u);
     harris::params p;
     p.threshold = 500;

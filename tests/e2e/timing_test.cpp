@@ -1,0 +1,117 @@
+// The platform's timing against the paper's measurements (Table II, section VI) and
+// the predictions the paper makes. Simulated clocks are deterministic, so these are
+// exact properties of the model, not wall-clock measurements.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct phase_fig {
+    double cycles, ms, occupancy_active, occupancy_total;
+};
+struct report {
+    phase_fig phase[3];
+    double total_cycles, total_ms;
+};
+
+report run_vp(const std::string& args) {
+    const fs::path out = fs::temp_directory_path() / ("hvp_timing_" + std::to_string(::getpid()));
+    fs::remove_all(out);
+    const std::string cmd = std::string(HARRIS_VP) + " --quiet --out " + out.string() + " " + args + " 2>/dev/null";
+    const int raw = std::system(cmd.c_str());
+    EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << cmd;
+    std::ifstream f(out / "report.json");
+    std::stringstream s;
+    s << f.rdbuf();
+    const std::string j = s.str();
+    report r{};
+    const char* names[3] = {"sogp", "cm", "nms"};
+    for (int p = 0; p < 3; ++p) {
+        const std::regex re(std::string("\"") + names[p] +
+                            "\": \\{\"cycles\": ([0-9.e+]+), \"ms\": ([0-9.e+]+), \"occupancy_active\": ([0-9.e+]+), "
+                            "\"occupancy_total\": ([0-9.e+]+)");
+        std::smatch m;
+        EXPECT_TRUE(std::regex_search(j, m, re)) << names[p];
+        if (m.size() == 5) r.phase[p] = {std::stod(m[1]), std::stod(m[2]), std::stod(m[3]), std::stod(m[4])};
+    }
+    std::smatch m;
+    if (std::regex_search(j, m, std::regex("\"total_cycles\": ([0-9.e+]+)"))) r.total_cycles = std::stod(m[1]);
+    if (std::regex_search(j, m, std::regex("\"total_ms\": ([0-9.e+]+)"))) r.total_ms = std::stod(m[1]);
+    return r;
+}
+
+// Table II: both images of a 640x480 stereo pair at 100 MHz.
+TEST(timing, default_run_is_within_the_papers_table_ii) {
+    const report r = run_vp("");
+    const double paper_ms[3] = {6.24, 6.16, 6.17}, paper_occ[3] = {0.9798, 0.9924, 0.9864};
+    for (int p = 0; p < 3; ++p) {
+        EXPECT_NEAR(r.phase[p].ms, paper_ms[p], 0.03 * paper_ms[p]) << "phase " << p;
+        EXPECT_NEAR(r.phase[p].occupancy_active, paper_occ[p], 0.01) << "phase " << p;
+    }
+    EXPECT_NEAR(r.total_cycles, 1856550, 0.02 * 1856550);
+    // Occupancy over the whole run is about a third for each phase (32.92, 32.91, 32.77 %).
+    EXPECT_NEAR(r.phase[0].occupancy_total, 0.3292, 0.01);
+    EXPECT_NEAR(r.phase[1].occupancy_total, 0.3291, 0.01);
+    EXPECT_NEAR(r.phase[2].occupancy_total, 0.3277, 0.01);
+}
+
+// A faster clock changes the time, not the clocks: only the DDR2's nanosecond
+// timings, re-derived at the new clock, move them a little.
+TEST(timing, a_faster_clock_shortens_the_time_not_the_clocks) {
+    const report base = run_vp("");
+    const report fast = run_vp("--clock-mhz 123");
+    EXPECT_NEAR(fast.total_cycles, base.total_cycles, 0.005 * base.total_cycles);
+    EXPECT_NEAR(fast.total_ms, fast.total_cycles / 123e3, 1e-6 * fast.total_ms);
+    EXPECT_NEAR(fast.total_ms, 15.10, 0.02 * 15.10);  // the paper's prediction at 123 MHz
+}
+
+// The paper's first option: separate BRs, the three modules at once, "3 times faster".
+TEST(timing, dedicated_brs_take_about_a_third_of_the_clocks) {
+    const report shared = run_vp("");
+    const report dedicated = run_vp("--arch dedicated");
+    const double ratio = dedicated.total_cycles / shared.total_cycles;
+    EXPECT_GT(ratio, 0.30);
+    EXPECT_LT(ratio, 0.37);
+}
+
+// A faster DDR2 grade (shorter nanosecond timings) can only shorten the fills and
+// stalls; it never makes a phase slower.
+TEST(timing, a_faster_ddr2_grade_never_slows_a_phase) {
+    const report ddr400 = run_vp("");
+    const report ddr800 = run_vp("--ddr2 DDR2-800");
+    for (int p = 0; p < 3; ++p) EXPECT_LE(ddr800.phase[p].cycles, ddr400.phase[p].cycles) << p;
+}
+
+// Each phase's clocks are exactly the sum of its mechanisms in the breakdown.
+TEST(timing, the_breakdown_accounts_for_every_clock_of_a_phase) {
+    const fs::path out = fs::temp_directory_path() / ("hvp_breakdown_" + std::to_string(::getpid()));
+    fs::remove_all(out);
+    ASSERT_EQ(std::system((std::string(HARRIS_VP) + " --quiet --out " + out.string()).c_str()), 0);
+    std::ifstream f(out / "report.json");
+    std::stringstream s;
+    s << f.rdbuf();
+    const std::string j = s.str();
+    const char* names[3] = {"sogp", "cm", "nms"};
+    for (int p = 0; p < 3; ++p) {
+        std::smatch c, b;
+        ASSERT_TRUE(std::regex_search(j, c, std::regex(std::string("\"") + names[p] + "\": \\{\"cycles\": ([0-9.e+]+)")));
+        ASSERT_TRUE(std::regex_search(
+            j, b,
+            std::regex(std::string("\"") + names[p] +
+                       "\": \\{\"pixels\": ([0-9.e+]+), \"pipeline_drain\": ([0-9.e+]+), \"initial_fill\": ([0-9.e+]+), "
+                       "\"br_fill_wait\": ([0-9.e+]+), \"ddr2_port_stall\": ([0-9.e+]+), \"final_writes\": ([0-9.e+]+)")));
+        double sum = 0;
+        for (int k = 1; k <= 6; ++k) sum += std::stod(b[k]);
+        EXPECT_EQ(sum, std::stod(c[1])) << names[p];
+        EXPECT_GT(std::stod(b[1]), 0) << names[p];
+    }
+}
+
+}  // namespace
