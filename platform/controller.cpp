@@ -1,4 +1,5 @@
 #include "controller.h"
+#include "payload.h"
 
 #include <sstream>
 
@@ -25,12 +26,7 @@ void controller::thread() {
 void controller::access(tlm::tlm_command cmd, uint32_t addr, void* data, uint32_t len) {
     tlm::tlm_generic_payload tx;
     sc_time delay = clock_;  // the controller's own clock to issue the access
-    tx.set_command(cmd);
-    tx.set_address(addr);
-    tx.set_data_ptr(static_cast<unsigned char*>(data));
-    tx.set_data_length(len);
-    tx.set_streaming_width(len);
-    tx.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    set_plain_payload(tx, cmd, addr, data, len);
     bus->b_transport(tx, delay);
     ++accesses_;
     wait(delay);

@@ -1,6 +1,7 @@
 #include "cmod_datapath.h"
 #include "camera_driver_regs.h"
 #include "cmod_regs.h"
+#include "payload.h"
 #include "row_layout.h"
 
 #include <sstream>
@@ -96,12 +97,7 @@ void cmod_datapath::on_row(unsigned camera, unsigned br, const camera_driver::ro
 
 bool cmod_datapath::move(tlm::tlm_command cmd, uint64_t addr, uint8_t* data, uint32_t len, sc_time& t) {
     tlm::tlm_generic_payload tx;
-    tx.set_command(cmd);
-    tx.set_address(addr);
-    tx.set_data_ptr(data);
-    tx.set_data_length(len);
-    tx.set_streaming_width(len);
-    tx.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    set_plain_payload(tx, cmd, addr, data, len);
     sc_time delay = t - sc_time_stamp();
     mem->b_transport(tx, delay);
     t = sc_time_stamp() + delay;

@@ -1,5 +1,6 @@
 #include "harris_accel.h"
 #include "paced_transfer.h"
+#include "payload.h"
 
 #include <algorithm>
 #include <cstring>
@@ -129,13 +130,7 @@ bool harris_accel::transfer(tlm::tlm_command cmd, uint64_t addr, uint8_t* data, 
                             uint64_t& done, std::vector<sc_time>* ready, phase_stats& st) {
     tlm::tlm_generic_payload tx;
     paced_transfer pacing;
-    tx.set_command(cmd);
-    tx.set_address(addr);
-    tx.set_data_ptr(data);
-    tx.set_data_length(len);
-    tx.set_streaming_width(len);
-    tx.set_byte_enable_ptr(nullptr);
-    tx.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    set_plain_payload(tx, cmd, addr, data, len);
     if (ready) {
         pacing.ready.swap(*ready);  // lent to the extension for the call, given back below
         tx.set_extension(&pacing);
