@@ -17,6 +17,7 @@ packages=(
   libsystemc-dev
   libopencv-dev
   libboost-program-options-dev
+  zlib1g-dev         # CRC-32 and Adler-32 for the fast PNG writer (imaging/png_writer.h)
   libgtest-dev
   libbenchmark-dev
   opencv-doc         # real 640x480 stereo pairs used by some tests (left01.jpg ...)

@@ -1,5 +1,6 @@
 add_subdirectory(common)
 add_subdirectory(core)
+add_subdirectory(imaging)
 add_subdirectory(platform)
 add_subdirectory(memory)
 add_subdirectory(camera)

@@ -28,12 +28,16 @@ harris::image555 to_rgb555(const cv::Mat& picture) {
 
 cv::Mat to_bgr(const harris::image555& frame) {
     cv::Mat out(int(frame.height), int(frame.width), CV_8UC3);
-    auto expand = [](unsigned c5) { return static_cast<uchar>((c5 << 3) | (c5 >> 2)); };
+    uint8_t expand[32];  // c5 << 3 | c5 >> 2
+    for (unsigned c5 = 0; c5 < 32; ++c5) expand[c5] = uint8_t((c5 << 3) | (c5 >> 2));
+    const harris::rgb555* src = frame.pixels.data();
     for (int r = 0; r < out.rows; ++r) {
-        cv::Vec3b* dst = out.ptr<cv::Vec3b>(r);
-        for (int c = 0; c < out.cols; ++c) {
-            const harris::rgb555 p = frame.at(r, c);
-            dst[c] = cv::Vec3b(expand(harris::blue5(p)), expand(harris::green5(p)), expand(harris::red5(p)));
+        uint8_t* dst = out.ptr<uint8_t>(r);
+        for (int c = 0; c < out.cols; ++c, ++src, dst += 3) {
+            const harris::rgb555 p = *src;
+            dst[0] = expand[harris::blue5(p)];
+            dst[1] = expand[harris::green5(p)];
+            dst[2] = expand[harris::red5(p)];
         }
     }
     return out;

@@ -2,6 +2,7 @@
 #include "ch7301c_regs.h"
 
 #include "imaging/corners_io.h"
+#include "imaging/png_writer.h"
 #include "imaging/rgb555.h"
 
 #include <opencv2/highgui.hpp>
@@ -21,6 +22,11 @@ std::string hex2(unsigned v) {
     char b[8];
     std::snprintf(b, sizeof b, "0x%02X", v & 0xFF);
     return b;
+}
+
+bool is_png(const std::string& file) {
+    const std::string ext = std::filesystem::path(file).extension().string();
+    return ext.size() == 4 && ext[0] == '.' && (ext[1] | 0x20) == 'p' && (ext[2] | 0x20) == 'n' && (ext[3] | 0x20) == 'g';
 }
 }  // namespace
 
@@ -89,7 +95,9 @@ bool ch7301c::present(const harris::image555& picture, uint32_t pixel_clock_hz, 
         if (!file.empty()) {
             path = (std::filesystem::path(output_.dir) / file).string();
             try {
-                imaging::save_picture(path, last_);
+                // PNGs (every name the board uses) go out uncompressed: fast (imaging/png_writer.h).
+                if (is_png(file)) imaging::write_png_fast(path, last_);
+                else imaging::save_picture(path, last_);
             } catch (const imaging::image_error& e) {
                 SC_REPORT_ERROR(msg, (std::string(name()) + ": " + e.what()).c_str());
                 path.clear();

@@ -1,0 +1,3 @@
+hvp_add_gtest(imaging_tests imaging
+  SOURCES png_writer_test.cpp
+  LIBS hvp_imaging opencv_imgcodecs)
