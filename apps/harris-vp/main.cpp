@@ -39,7 +39,7 @@ struct options {
     uint64_t frames = 1;
     int64_t threshold = 1024;
     double clock_mhz = 100.0;
-    bool quiet = false, window = false;
+    bool quiet = false, window = false, accurate = false;
 };
 
 options parse(int argc, char** argv) {
@@ -60,6 +60,7 @@ options parse(int argc, char** argv) {
         ("ddr2", po::value(&o.ddr2)->default_value(o.ddr2), "DDR2 speed grade: DDR2-400, DDR2-533, DDR2-667, DDR2-800")
         ("trace", po::value(&o.trace), "write a VCD trace of the interrupt lines to FILE.vcd")
         ("log-level", po::value(&o.log_level)->default_value(o.log_level), "error, warning, info or debug")
+        ("accurate", po::bool_switch(&o.accurate), "accurate mode: every 256-bit data buffer is its own DDR2 transaction (same clocks, slower)")
         ("window", po::bool_switch(&o.window), "also show each DVI frame in a window")
         ("quiet", po::bool_switch(&o.quiet), "print nothing but errors");
     po::variables_map vm;
@@ -146,6 +147,7 @@ int sc_main(int argc, char** argv) {
     cfg.clock_mhz = o.clock_mhz;
     cfg.arch = job.dedicated ? hvp::accel_arch::dedicated : hvp::accel_arch::shared;
     cfg.memory_grade = hvp::find_ddr2_grade(o.ddr2);
+    cfg.timing.per_buffer_writes = o.accurate;
     cfg.dvi.dir = o.out;
     cfg.dvi.window = o.window;
 

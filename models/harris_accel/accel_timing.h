@@ -37,6 +37,10 @@ struct accel_timing {
     bool sogp_drains_per_row = true;
     bool cm_drains_per_row = false;
     bool nms_drains_per_row = true;
+    // Accurate mode: each 256-bit data buffer goes to the MIG as its own transaction
+    // at the clock it fills, instead of one paced write a row. Same clocks, many more
+    // transactions (a check of the fast path, and per-burst detail in traces).
+    bool per_buffer_writes = false;
     // Widest row the feeding BRs hold (a RAMB36 of 16-bit words holds 2304 pixels;
     // the DDR2 row layout limits the width to what fits one 8 KB row).
     unsigned max_width = 704;

@@ -292,10 +292,21 @@ bool harris_accel::run_shared(const job& j, phase_stats& st) {
         while (!emitted.empty()) {
             auto& [row, data] = emitted.front();
             uint64_t d = 0;
-            if (!transfer(tlm::TLM_WRITE_COMMAND, row_addr(uint32_t(row)) + sh.out_offset, data.data(), sh.out_bytes, at, d,
-                          paced ? &ready : nullptr, st))
-                return false;
-            done = std::max(done, d);
+            const uint64_t addr = row_addr(uint32_t(row)) + sh.out_offset;
+            if (paced && timing_.per_buffer_writes) {
+                for (std::size_t k = 0; k < ready.size(); ++k) {
+                    const uint32_t off = uint32_t(k) * layout::burst_bytes;
+                    const uint32_t len = std::min<uint32_t>(layout::burst_bytes, sh.out_bytes - off);
+                    if (!transfer(tlm::TLM_WRITE_COMMAND, addr + off, data.data() + off, len,
+                                  at + to_clocks_ceil(ready[k]), d, nullptr, st))
+                        return false;
+                    done = std::max(done, d);
+                }
+            } else {
+                if (!transfer(tlm::TLM_WRITE_COMMAND, addr, data.data(), sh.out_bytes, at, d, paced ? &ready : nullptr, st))
+                    return false;
+                done = std::max(done, d);
+            }
             spare_out.push_back(std::move(data));
             emitted.pop_front();
         }

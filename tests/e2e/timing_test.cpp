@@ -81,6 +81,15 @@ TEST(timing, dedicated_brs_take_about_a_third_of_the_clocks) {
     EXPECT_LT(ratio, 0.37);
 }
 
+// The accurate mode moves every data buffer as its own transaction; the default
+// fast mode must give exactly its clocks.
+TEST(timing, the_fast_mode_gives_the_accurate_modes_clocks) {
+    const report fast = run_vp("");
+    const report accurate = run_vp("--accurate");
+    EXPECT_EQ(fast.total_cycles, accurate.total_cycles);
+    for (int p = 0; p < 3; ++p) EXPECT_EQ(fast.phase[p].cycles, accurate.phase[p].cycles) << p;
+}
+
 // A faster DDR2 grade (shorter nanosecond timings) can only shorten the fills and
 // stalls; it never makes a phase slower.
 TEST(timing, a_faster_ddr2_grade_never_slows_a_phase) {

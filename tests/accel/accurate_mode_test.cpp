@@ -1,0 +1,111 @@
+// The fast path (one paced write a row) and the accurate mode (one write a data
+// buffer, at the clock it fills) give the same clocks through the real MIG and
+// DDR2, refreshes and row changes included: the fast path is no approximation.
+#include "ddr2.h"
+#include "harris_accel.h"
+#include "mig.h"
+#include "row_layout.h"
+#include "sc_testing.h"
+
+#include <tlm_utils/simple_initiator_socket.h>
+
+#include <random>
+
+using namespace sc_core;
+using namespace hvp::accel_regs;
+
+namespace {
+
+const sc_time clk(10, SC_NS);
+
+hvp::mig_config no_calibration() {
+    hvp::mig_config c;
+    c.init_delay = SC_ZERO_TIME;
+    return c;
+}
+
+struct bench : sc_module {
+    tlm_utils::simple_initiator_socket<bench> cpu{"cpu"};
+    hvp::ddr2 memory{"ddr2"};
+    hvp::mig mig{"mig", memory, no_calibration()};
+    hvp::harris_accel accel;
+
+    bench(sc_module_name n, const hvp::accel_timing& t)
+        : sc_module(n), accel("accel", clk, hvp::accel_arch::shared, t) {
+        cpu.bind(accel.socket);
+        accel.mem.bind(mig.socket);
+    }
+    void write(uint32_t reg, uint32_t v) {
+        tlm::tlm_generic_payload tx;
+        sc_time d = SC_ZERO_TIME;
+        tx.set_command(tlm::TLM_WRITE_COMMAND);
+        tx.set_address(reg);
+        tx.set_data_ptr(reinterpret_cast<unsigned char*>(&v));
+        tx.set_data_length(4);
+        tx.set_streaming_width(4);
+        cpu->b_transport(tx, d);
+        wait(d);
+    }
+    uint64_t run(phase p) {
+        write(CTRL, ctrl_start(p, 0) | CTRL_IRQ_EN);
+        if (!accel.irq.read()) wait(accel.irq.posedge_event());
+        write(STATUS, STATUS_DONE);
+        return accel.last_stats().cycles;
+    }
+};
+
+struct outcome {
+    uint64_t cycles[3] = {};
+    uint64_t transactions[3] = {};
+    uint64_t corners = 0;
+};
+
+void load_frame(bench& b, uint32_t w, uint32_t h) {
+    std::mt19937 rng(7);
+    std::vector<uint16_t> px(w);
+    const auto l = hvp::layout::layout_for(w);
+    std::vector<uint8_t> packed(l.raw_bytes);
+    for (uint32_t r = 0; r < h; ++r) {
+        for (auto& p : px) p = uint16_t(((r / 4 + rng() % 2) % 2) ? 0x7FFF : 0x0421 * (rng() % 8));
+        hvp::layout::pack_raw(px.data(), w, packed.data());
+        b.memory.store().write(uint64_t(r) * 8192 + l.raw_offset, packed.data(), packed.size());
+    }
+}
+
+void run_phases(bench& b, uint32_t w, uint32_t h, outcome& o) {
+    b.write(IMAGE_BASE, 0);
+    b.write(ROW_STRIDE, 8192);
+    b.write(WIDTH, w);
+    b.write(HEIGHT, h);
+    b.write(THRESHOLD, 100);
+    for (uint32_t p = 0; p < 3; ++p) {
+        o.cycles[p] = b.run(phase(p));
+        o.transactions[p] = b.accel.last_stats().transactions;
+    }
+    o.corners = b.accel.last_stats().corners_found;
+}
+
+// Both boards live in one simulation (a SystemC kernel is elaborated once a process)
+// and run side by side from time 0, so their refresh counters agree.
+TEST(accurate_mode, one_write_a_data_buffer_gives_the_same_clocks_as_one_paced_write_a_row) {
+    hvp::accel_timing fast_t, accurate_t;
+    accurate_t.per_buffer_writes = true;
+    bench fast("fast", fast_t), accurate("accurate", accurate_t);
+    const uint32_t w = 64, h = 24;
+    load_frame(fast, w, h);
+    load_frame(accurate, w, h);
+    outcome f, a;
+    hvp::testing::run([&] {
+        sc_event done_f, done_a;
+        sc_spawn([&] { run_phases(fast, w, h, f); done_f.notify(); });
+        sc_spawn([&] { run_phases(accurate, w, h, a); done_a.notify(); });
+        wait(done_f & done_a);
+    });
+    EXPECT_GT(fast.memory.stats().refreshes, 0u);  // long enough to meet refreshes
+    for (int p = 0; p < 3; ++p) EXPECT_EQ(a.cycles[p], f.cycles[p]) << "phase " << p;
+    EXPECT_GT(a.transactions[0], 2 * f.transactions[0]);  // it really wrote buffer by buffer
+    EXPECT_EQ(a.corners, f.corners);
+    EXPECT_EQ(accurate.memory.stats().bursts, fast.memory.stats().bursts);
+}
+
+}  // namespace
