@@ -1,0 +1,79 @@
+// The board's memory map: every region of memory_map.h answers at its base with
+// the device the table names, no two regions overlap, and nothing answers between.
+#include "camera_driver_regs.h"
+#include "cmod_regs.h"
+#include "display_regs.h"
+#include "harris_accel_regs.h"
+#include "i2c_master_regs.h"
+#include "memory_map.h"
+#include "ml501_board.h"
+#include "sc_testing.h"
+
+using namespace sc_core;
+namespace b = hvp::board;
+
+namespace {
+
+TEST(board, memory_map_regions_do_not_overlap) {
+    for (const auto& x : b::all_regions)
+        for (const auto& y : b::all_regions) {
+            if (&x == &y) continue;
+            const bool apart = uint64_t(x.base) + x.size <= y.base || uint64_t(y.base) + y.size <= x.base;
+            EXPECT_TRUE(apart) << x.name << " and " << y.name;
+        }
+}
+
+TEST(board, every_region_answers_with_its_device) {
+    std::map<std::string, uint32_t> seen;
+    bool ddr_ok = false;
+    std::string failure;
+    {
+        hvp::ml501_board board("ml501", {}, hvp::make_scene_source(hvp::stereo_view::left),
+                               hvp::make_scene_source(hvp::stereo_view::right), [&](hvp::fw::hal& h) {
+                                   seen["accel"] = h.read32(b::accel.base + hvp::accel_regs::ID);
+                                   seen["cmod"] = h.read32(b::cmod.base + hvp::cmod_regs::WIDTH);
+                                   seen["camera_left"] = h.read32(b::camera_left.base + hvp::camera_regs::ROW_BYTES);
+                                   seen["camera_right"] = h.read32(b::camera_right.base + hvp::camera_regs::ROW_BYTES);
+                                   for (auto r : {b::sccb_left, b::sccb_right, b::i2c_dvi}) {
+                                       h.write32(r.base + hvp::i2c_regs::TXDATA, 0x5A);
+                                       seen[r.name] = h.read32(r.base + hvp::i2c_regs::TXDATA);
+                                   }
+                                   seen["display"] = h.read32(b::display.base + hvp::display_regs::WIDTH);
+                                   h.read32(b::coord_left.base + b::coord_left.size - 4);
+                                   h.read32(b::coord_right.base);
+                                   const uint32_t pattern[4] = {1, 2, 3, 0xDEADBEEF};
+                                   uint32_t back[4] = {};
+                                   h.write_block(b::ddr2.base + 0x0FFFFF00, pattern, 16);
+                                   h.read_block(b::ddr2.base + 0x0FFFFF00, back, 16);
+                                   ddr_ok = std::equal(pattern, pattern + 4, back);
+                               });
+        sc_start(sc_time(1, SC_SEC));
+        failure = board.cpu.failure();
+    }
+    EXPECT_EQ(failure, "");
+    EXPECT_EQ(seen["accel"], hvp::accel_regs::id_value);
+    EXPECT_EQ(seen["cmod"], 640u);
+    EXPECT_EQ(seen["camera_left"], hvp::camera_regs::row_br_bytes);
+    EXPECT_EQ(seen["camera_right"], hvp::camera_regs::row_br_bytes);
+    EXPECT_EQ(seen["sccb_left"], 0x5Au);
+    EXPECT_EQ(seen["sccb_right"], 0x5Au);
+    EXPECT_EQ(seen["i2c_dvi"], 0x5Au);
+    EXPECT_EQ(seen["display"], 640u);
+    EXPECT_TRUE(ddr_ok);
+}
+
+TEST(board, an_address_between_regions_is_an_address_error) {
+    hvp::testing::expect_reports expect;
+    std::string failure;
+    {
+        hvp::ml501_board board("ml501", {}, hvp::make_scene_source(hvp::stereo_view::left),
+                               hvp::make_scene_source(hvp::stereo_view::right),
+                               [&](hvp::fw::hal& h) { h.read32(b::accel.base + b::accel.size); });
+        sc_start(sc_time(1, SC_SEC));
+        failure = board.cpu.failure();
+    }
+    EXPECT_NE(failure.find("0x40000100"), std::string::npos) << failure;
+    EXPECT_NE(failure.find("TLM_ADDRESS_ERROR_RESPONSE"), std::string::npos) << failure;
+}
+
+}  // namespace
