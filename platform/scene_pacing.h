@@ -19,14 +19,14 @@ public:
     per_capture_source(std::unique_ptr<frame_source> inner, std::function<uint64_t()> captured)
         : inner_(std::move(inner)), captured_(std::move(captured)) {}
     uint64_t frame_count() const override { return unlimited; }
-    cv::Mat frame(uint64_t) override {
-        const uint64_t n = captured_();
-        return inner_->frame(std::min(n, inner_->frame_count() - 1));
-    }
+    cv::Mat frame(uint64_t) override { return inner_->frame(shown()); }
     std::string describe() const override { return inner_->describe(); }
+    // The same picture until the next capture: the sensors convert it once.
+    uint64_t picture_id(uint64_t) const override { return inner_->picture_id(shown()); }
     uint64_t pictures() const { return inner_->frame_count(); }
 
 private:
+    uint64_t shown() const { return std::min(captured_(), inner_->frame_count() - 1); }
     std::unique_ptr<frame_source> inner_;
     std::function<uint64_t()> captured_;
 };

@@ -66,6 +66,8 @@ void camera_driver::release(unsigned k) {
     update_irq();
 }
 
+bool camera_driver::dvp_samples_frame() const { return ctrl_ & CTRL_ENABLE; }
+
 void camera_driver::dvp_frame_start(uint64_t) {
     if (!(ctrl_ & CTRL_ENABLE)) return;
     capturing_ = true;

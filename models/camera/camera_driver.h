@@ -48,7 +48,9 @@ public:
     uint64_t overruns() const { return overruns_; }
     uint32_t frame_count() const { return frames_; }
 
-    // dvp_if
+    // dvp_if. A frame is sampled when CTRL.ENABLE is set at its VSYNC (capture starts
+    // only there), so a sensor need not produce the rows of any other frame.
+    bool dvp_samples_frame() const override;
     void dvp_frame_start(uint64_t frame) override;
     void dvp_row_done(const dvp_row& row) override;
     void dvp_frame_end(uint64_t frame) override;

@@ -20,6 +20,12 @@ struct dvp_row {
 
 class dvp_if : public virtual sc_core::sc_interface {
 public:
+    // Asked at VSYNC, just before dvp_frame_start: will the listener look at the rows
+    // of the frame that starts now? false promises that it ignores every
+    // dvp_row_done of that frame (a camera driver with CTRL.ENABLE clear drops them),
+    // so the sensor need not produce them: it then sends the frame's start and end
+    // at their usual times and no rows. The default listens to every frame.
+    virtual bool dvp_samples_frame() const { return true; }
     // VSYNC rises: frame `frame` begins (its first row follows within the frame).
     virtual void dvp_frame_start(uint64_t frame) = 0;
     // HREF of a row has just fallen: all its bytes have been sent.

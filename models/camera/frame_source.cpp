@@ -65,6 +65,7 @@ public:
         return picture_;
     }
     std::string describe() const override { return what_; }
+    uint64_t picture_id(uint64_t) const override { return 0; }
 
 private:
     cv::Mat picture_;

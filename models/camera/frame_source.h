@@ -35,6 +35,11 @@ public:
     virtual cv::Mat frame(uint64_t n) = 0;
     // For messages: "picture a.png", "video clip.avi", ...
     virtual std::string describe() const = 0;
+    // Which picture frame n is: frames with the same id are the same picture, so a
+    // sensor that has converted one need not read or convert the other. The default,
+    // n, says only that asking for frame n again gives the same picture; a still
+    // picture is one id for every frame.
+    virtual uint64_t picture_id(uint64_t n) const { return n; }
 
 protected:
     void check_index(uint64_t n) const;

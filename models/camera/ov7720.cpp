@@ -135,17 +135,38 @@ ov7720::window ov7720::current_window() {
     return win;
 }
 
-bool ov7720::prepare_frame(const window& win, bool rgb565) {
+bool ov7720::prepare_frame(const window& win, bool rgb565, bool swap) {
     const uint8_t com3 = regs_[COM3];
-    words_.resize(std::size_t(win.w) * win.h);
-    if (com3 & COM3_COLOUR_BAR) {
+    conversion want;
+    want.valid = true;
+    want.colour_bars = com3 & COM3_COLOUR_BAR;
+    want.rgb565 = rgb565;
+    want.swap = swap;
+    want.x = win.x, want.y = win.y, want.w = win.w, want.h = win.h;
+    if (!want.colour_bars) {
+        if (source_frame_ >= source_->frame_count()) return false;
+        want.picture = source_->picture_id(source_frame_);
+        want.mirror = com3 & COM3_MIRROR;
+        want.flip = com3 & COM3_VFLIP;
+    }
+    const auto put = [swap](uint8_t* d, uint16_t p) {
+        d[0] = uint8_t(swap ? p & 0xFF : p >> 8);
+        d[1] = uint8_t(swap ? p >> 8 : p & 0xFF);
+    };
+    if (want.colour_bars) {
+        if (converted_ == want) return true;
         // The bars come from the DSP, after the array: mirror and flip do not move them.
+        bytes_.resize(2 * std::size_t(win.w) * win.h);
         for (unsigned r = 0; r < win.h; ++r)
-            for (unsigned c = 0; c < win.w; ++c) words_[std::size_t(r) * win.w + c] = colour_bar(c, win.w, rgb565);
+            for (unsigned c = 0; c < win.w; ++c) put(&bytes_[2 * (std::size_t(r) * win.w + c)], colour_bar(c, win.w, rgb565));
+        converted_ = want;
+        ++conversions_;
         return true;
     }
-    if (source_frame_ >= source_->frame_count()) return false;
-    cv::Mat pic = source_->frame(source_frame_++);
+    const uint64_t n = source_frame_++;
+    if (converted_ == want) return true;  // the same picture as last time, the same settings
+    converted_.valid = false;             // until this conversion is complete
+    cv::Mat pic = source_->frame(n);
     if (pic.cols != int(width) || pic.rows != int(height)) {
         if (!warned_resize_) {
             warned_resize_ = true;
@@ -156,23 +177,35 @@ bool ov7720::prepare_frame(const window& win, bool rgb565) {
         }
         pic = imaging::fit_to(pic, width, height);
     }
+    // As imaging::to_rgb555 takes them: 8-bit grey, BGR or BGRA.
+    if (pic.depth() != CV_8U) throw imaging::image_error("picture is not 8 bits per channel");
     if (pic.channels() == 1) cv::cvtColor(pic, pic, cv::COLOR_GRAY2BGR);
     if (pic.channels() == 4) cv::cvtColor(pic, pic, cv::COLOR_BGRA2BGR);
-    const harris::image555 img = imaging::to_rgb555(pic);  // c8 >> 3, exactly
+    if (pic.channels() != 3) throw imaging::image_error("picture has " + std::to_string(pic.channels()) + " channels");
+    bytes_.resize(2 * std::size_t(win.w) * win.h);
     for (unsigned r = 0; r < win.h; ++r) {
         // Flip and mirror act on the array readout, so on the whole window.
-        const unsigned sr = (com3 & COM3_VFLIP) ? height - 1 - (win.y + r) : win.y + r;
-        for (unsigned c = 0; c < win.w; ++c) {
-            const unsigned sc = (com3 & COM3_MIRROR) ? width - 1 - (win.x + c) : win.x + c;
-            uint16_t p = img.at(sr, sc);
-            if (rgb565) {
-                // Green keeps 6 bits: g8 >> 2.
-                const unsigned g6 = pic.at<cv::Vec3b>(sr, sc)[1] >> 2;
-                p = uint16_t(harris::red5(p) << 11 | g6 << 5 | harris::blue5(p));
-            }
-            words_[std::size_t(r) * win.w + c] = p;
+        const unsigned sr = want.flip ? height - 1 - (win.y + r) : win.y + r;
+        const uint8_t* src = pic.ptr<uint8_t>(int(sr));
+        uint8_t* d = &bytes_[2 * std::size_t(r) * win.w];
+        for (unsigned c = 0; c < win.w; ++c, d += 2) {
+            const unsigned sc = want.mirror ? width - 1 - (win.x + c) : win.x + c;
+            const uint8_t* bgr = src + 3 * sc;
+            // RGB555 is c8 >> 3 on each channel (imaging::to_rgb555); RGB565 keeps six green bits, g8 >> 2.
+            const unsigned r5 = bgr[2] >> 3, b5 = bgr[0] >> 3;
+            put(d, rgb565 ? uint16_t(r5 << 11 | unsigned(bgr[1] >> 2) << 5 | b5)
+                          : uint16_t(r5 << 10 | unsigned(bgr[1] >> 3) << 5 | b5));
         }
     }
+    converted_ = want;
+    ++conversions_;
+    return true;
+}
+
+bool ov7720::skip_frame() {
+    if (regs_[COM3] & COM3_COLOUR_BAR) return true;
+    if (source_frame_ >= source_->frame_count()) return false;
+    ++source_frame_;
     return true;
 }
 
@@ -191,15 +224,13 @@ void ov7720::run() {
         const window win = current_window();
         const bool rgb565 = (regs_[COM7] & COM7_FMT_MASK) == COM7_FMT_RGB565;
         const bool swap = regs_[COM3] & COM3_SWAP_BYTES;
-        // Members, not locals: this thread never returns, and its locals would never be freed.
-        row_end_.resize(win.h);
-        for (unsigned r = 0; r < win.h; ++r)
-            row_end_[r] = t0 + pclk_time(uint64_t(first_active_line + win.y + r) * pclk_per_line + 2ull * (win.x + win.w));
+        // Rows only for a listener that looks at them (asked now, just before the VSYNC call).
+        const bool sampled = active && dvp->dvp_samples_frame();
         if (active) {
             bool have = false;
             std::string failure;
             try {
-                have = prepare_frame(win, rgb565);
+                have = sampled ? prepare_frame(win, rgb565, swap) : skip_frame();
             } catch (const std::exception& e) {
                 failure = e.what();  // a file gone or a video that stops decoding mid-run
             }
@@ -218,16 +249,16 @@ void ov7720::run() {
         }
         const uint64_t n = frames_sent_;
         dvp->dvp_frame_start(n);
-        row_bytes_.resize(2 * std::size_t(win.w));
-        for (unsigned r = 0; r < win.h; ++r) {
-            const uint16_t* w = &words_[std::size_t(r) * win.w];
-            for (unsigned c = 0; c < win.w; ++c) {
-                const uint8_t hi = uint8_t(w[c] >> 8), lo = uint8_t(w[c] & 0xFF);
-                row_bytes_[2 * c] = swap ? lo : hi;
-                row_bytes_[2 * c + 1] = swap ? hi : lo;
+        if (sampled) {
+            // Members, not locals: this thread never returns, and its locals would never be freed.
+            row_end_.resize(win.h);
+            for (unsigned r = 0; r < win.h; ++r)
+                row_end_[r] = t0 + pclk_time(uint64_t(first_active_line + win.y + r) * pclk_per_line + 2ull * (win.x + win.w));
+            const std::size_t row_size = 2 * std::size_t(win.w);
+            for (unsigned r = 0; r < win.h; ++r) {
+                wait_until(row_end_[r]);
+                dvp->dvp_row_done(dvp_row{n, r, &bytes_[r * row_size], row_size});
             }
-            wait_until(row_end_[r]);
-            dvp->dvp_row_done(dvp_row{n, r, row_bytes_.data(), row_bytes_.size()});
         }
         wait_until(t_end);
         ++frames_sent_;

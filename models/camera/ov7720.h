@@ -53,6 +53,9 @@ public:
     sc_core::sc_time frame_time() const;
 
     uint64_t frames_sent() const { return frames_sent_; }
+    // Pictures converted to pixels so far: a frame nobody samples is not converted,
+    // nor is a picture the sensor has converted with the same settings before.
+    uint64_t conversions() const { return conversions_; }
     frame_source& source() { return *source_; }
     // Notified once the source has no frame left (the sensor then stays dark). A
     // source that fails mid-run (a file gone, a video that stops decoding) raises
@@ -69,18 +72,34 @@ private:
     void reset_registers();
     bool output_enabled() const;
     window current_window();
-    // Fills words_ (w x h, row-major) with the next picture or the colour bars.
-    bool prepare_frame(const window& win, bool rgb565);
+    // Fills bytes_ (w x h pixels, 2 bytes each in output order, row-major) with the
+    // next picture or the colour bars; false when the source has no frame left. The
+    // conversion is kept: the same picture with the same settings is not redone.
+    bool prepare_frame(const window& win, bool rgb565, bool swap);
+    // A frame nobody samples: the source moves on (false when it has no frame left)
+    // but nothing is read or converted.
+    bool skip_frame();
     void wait_until(const sc_core::sc_time& t);
+
+    struct conversion {  // what bytes_ holds
+        bool valid = false, colour_bars = false, rgb565 = false, swap = false, mirror = false, flip = false;
+        uint64_t picture = 0;
+        unsigned x = 0, y = 0, w = 0, h = 0;
+        bool operator==(const conversion& o) const {
+            return valid == o.valid && colour_bars == o.colour_bars && rgb565 == o.rgb565 && swap == o.swap &&
+                   mirror == o.mirror && flip == o.flip && picture == o.picture && x == o.x && y == o.y && w == o.w &&
+                   h == o.h;
+        }
+    };
 
     std::unique_ptr<frame_source> source_;
     ov7720_config config_;
     std::array<uint8_t, 256> regs_{};
     std::vector<std::pair<uint8_t, uint8_t>> ignored_writes_;
-    uint64_t frames_sent_ = 0, source_frame_ = 0;
+    uint64_t frames_sent_ = 0, source_frame_ = 0, conversions_ = 0;
     bool warned_resize_ = false, warned_window_ = false, done_ = false;
-    std::vector<uint16_t> words_;
-    std::vector<uint8_t> row_bytes_;
+    conversion converted_;
+    std::vector<uint8_t> bytes_;
     std::vector<sc_core::sc_time> row_end_;
     sc_core::sc_event source_done_;
 };

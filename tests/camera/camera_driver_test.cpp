@@ -162,6 +162,58 @@ TEST(camera_driver, capture_starts_at_the_vsync_after_enable) {
     });
 }
 
+TEST(camera_driver, samples_the_frames_that_start_while_enabled) {
+    hvp::camera_driver driver("driver");
+    hvp::test::reg_port port("port");
+    port.out.bind(driver.socket);
+    hvp::testing::run([&] {
+        EXPECT_FALSE(driver.dvp_samples_frame());
+        port.write(cam::CTRL, cam::CTRL_ENABLE | cam::CTRL_IRQ_EN);
+        EXPECT_TRUE(driver.dvp_samples_frame());
+        port.write(cam::CTRL, cam::CTRL_IRQ_EN);
+        EXPECT_FALSE(driver.dvp_samples_frame());
+    });
+}
+
+TEST(camera_driver, a_sensor_on_the_driver_alone_converts_only_the_captured_frame) {
+    // No recorder in between: the sensor asks the driver which frames it samples.
+    const cv::Mat pics[3] = {random_picture(60), random_picture(61), random_picture(62)};
+    hvp::ov7720 sensor("sensor", hvp::make_memory_source({pics[0], pics[1], pics[2]}));
+    hvp::camera_driver driver("driver");
+    hvp::test::reg_port port("port");
+    sensor.dvp.bind(driver);
+    port.out.bind(driver.socket);
+    sensor.write_register(ov::COM7, ov::COM7_VGA_RGB555);
+    std::vector<std::vector<uint8_t>> rows;
+    std::vector<sc_time> times;
+    driver.on_row_ready([&](unsigned k, const hvp::camera_driver::row_info& i) {
+        rows.emplace_back(driver.row_data(k), driver.row_data(k) + i.bytes);
+        times.push_back(sc_time_stamp());
+        driver.release(k);
+    });
+    const sc_time t_frame = sensor.frame_time();
+    hvp::testing::run([&] {
+        wait(t_frame / 2);
+        port.write(cam::CTRL, cam::CTRL_ENABLE);  // frame 1 is captured
+        wait(t_frame + t_frame / 2 - sc_time(1, SC_US));  // its last row is in; frame 2 starts 1 us later
+        port.write(cam::CTRL, 0);
+        wait(2 * t_frame);
+        EXPECT_EQ(port.read(cam::FRAME_COUNT), 1u);
+    });
+    EXPECT_EQ(sensor.frames_sent(), 3u);
+    EXPECT_EQ(sensor.conversions(), 1u);
+    ASSERT_EQ(rows.size(), 480u);
+    for (unsigned r = 0; r < 480; ++r) {
+        // Row r of frame 1: its HREF falls 1280 PCLK into line 22 + r (sensor.pclk_time).
+        ASSERT_EQ(times[r], t_frame + sensor.pclk_time((22 + r) * 1568ull + 1280)) << r;
+        for (unsigned c = 0; c < 640; ++c) {
+            const cv::Vec3b p = pics[1].at<cv::Vec3b>(r, c);
+            const unsigned w = (p[2] >> 3) << 10 | (p[1] >> 3) << 5 | (p[0] >> 3);
+            ASSERT_EQ(rows[r][2 * c] << 8 | rows[r][2 * c + 1], w) << r << "," << c;  // MSB first
+        }
+    }
+}
+
 TEST(camera_driver, releasing_an_empty_br_warns) {
     bench b("b");
     hvp::testing::expect_reports expect;

@@ -2,6 +2,7 @@
 // has, and refuses bad input (missing file, unreadable video, empty folder, zero
 // frames) and frames past its end with a message that names the problem.
 #include "frame_source.h"
+#include "scene_pacing.h"
 
 #include "imaging/rgb555.h"
 #include "imaging/scene.h"
@@ -229,3 +230,44 @@ TEST(frame_source, zero_frames_requested_is_refused_by_every_kind) {
 }
 
 }  // namespace
+
+TEST(frame_source, picture_ids_say_which_frames_are_the_same_picture) {
+    temp_dir d;
+    cv::imwrite(d / "a.png", picture(1));
+    cv::imwrite(d / "b.png", picture(2));
+    // A still picture (and the built-in scene) is one picture for every frame.
+    auto still = hvp::make_picture_source(d / "a.png");
+    EXPECT_EQ(still->picture_id(0), 0u);
+    EXPECT_EQ(still->picture_id(123456), 0u);
+    EXPECT_EQ(hvp::make_scene_source(hvp::stereo_view::right)->picture_id(9), 0u);
+    // Every other kind: frame n is picture n.
+    auto folder = hvp::make_folder_source(d.path.string());
+    EXPECT_EQ(folder->picture_id(0), 0u);
+    EXPECT_EQ(folder->picture_id(1), 1u);
+    auto mem = hvp::make_memory_source({picture(1), picture(1), picture(2)});
+    EXPECT_EQ(mem->picture_id(2), 2u);
+}
+
+TEST(per_capture_source, shows_one_picture_until_it_is_captured) {
+    uint64_t captured = 0;
+    hvp::per_capture_source s(hvp::make_memory_source({picture(0), picture(1), picture(2)}), [&] { return captured; });
+    EXPECT_EQ(s.frame_count(), frame_source::unlimited);
+    // Any sensor frame before the first capture is picture 0, with picture 0's id.
+    EXPECT_TRUE(same(s.frame(0), picture(0)));
+    EXPECT_TRUE(same(s.frame(7), picture(0)));
+    EXPECT_EQ(s.picture_id(0), 0u);
+    EXPECT_EQ(s.picture_id(7), 0u);
+    captured = 1;
+    EXPECT_TRUE(same(s.frame(8), picture(1)));
+    EXPECT_EQ(s.picture_id(8), 1u);
+    captured = 5;  // past the last picture: the last one stays
+    EXPECT_TRUE(same(s.frame(9), picture(2)));
+    EXPECT_EQ(s.picture_id(9), 2u);
+    // Over a still picture: one id whatever was captured.
+    temp_dir d;
+    cv::imwrite(d / "a.png", picture(3));
+    hvp::per_capture_source over_still(hvp::make_picture_source(d / "a.png"), [&] { return captured; });
+    EXPECT_EQ(over_still.picture_id(0), 0u);
+    captured = 6;
+    EXPECT_EQ(over_still.picture_id(1), 0u);
+}

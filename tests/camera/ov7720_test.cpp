@@ -295,3 +295,124 @@ TEST(ov7720, unmodelled_formats_warn_and_give_no_output) {
 }
 
 }  // namespace
+
+namespace {
+
+// A recorder that looks only at the frames `wanted` picks (by VSYNC count, from 0).
+struct picky_recorder : dvp_recorder {
+    std::function<bool(std::size_t)> wanted;
+    picky_recorder(sc_module_name n, std::function<bool(std::size_t)> w) : dvp_recorder(n), wanted(std::move(w)) {}
+    bool dvp_samples_frame() const override { return wanted(starts.size()); }
+    void dvp_row_done(const hvp::dvp_row& r) override {
+        ASSERT_TRUE(wanted(starts.size() - 1)) << "row " << r.row << " of a frame not sampled";
+        dvp_recorder::dvp_row_done(r);
+    }
+};
+
+struct picky_bench : sc_module {
+    hvp::ov7720 sensor;
+    picky_recorder rec;
+    picky_bench(sc_module_name n, std::unique_ptr<hvp::frame_source> src, std::function<bool(std::size_t)> wanted)
+        : sc_module(n), sensor("sensor", std::move(src)), rec("rec", std::move(wanted)) {
+        sensor.dvp.bind(rec);
+    }
+};
+
+// Counts the frames asked of a source of distinct pictures; picture_id as given.
+struct counting_source : hvp::frame_source {
+    std::vector<cv::Mat> pictures;
+    std::function<uint64_t(uint64_t)> id;
+    std::vector<uint64_t> asked;
+    uint64_t frame_count() const override { return pictures.size(); }
+    cv::Mat frame(uint64_t n) override {
+        asked.push_back(n);
+        return pictures[n];
+    }
+    std::string describe() const override { return "counting source"; }
+    uint64_t picture_id(uint64_t n) const override { return id(n); }
+};
+
+}  // namespace
+
+TEST(ov7720, frames_nobody_samples_have_no_rows_and_the_others_are_unchanged) {
+    std::vector<cv::Mat> pics;
+    for (int i = 0; i < 4; ++i) pics.push_back(random_picture(640, 480, 20 + i));
+    // The same source in two sensors side by side: one listener takes every frame,
+    // the other only frames 1 and 3.
+    bench all("all", hvp::make_memory_source(pics, "four"));
+    picky_bench odd("odd", hvp::make_memory_source(pics, "four"), [](std::size_t f) { return f % 2 == 1; });
+    all.sensor.write_register(ov::COM7, ov::COM7_VGA_RGB555);
+    odd.sensor.write_register(ov::COM7, ov::COM7_VGA_RGB555);
+    hvp::testing::run([&] { wait(pclk(4 * frame) + sc_time(1, SC_US)); });
+    // VSYNC edges: the same frames at the same times.
+    ASSERT_EQ(odd.rec.starts.size(), 4u);
+    ASSERT_EQ(odd.rec.ends.size(), 4u);
+    for (unsigned f = 0; f < 4; ++f) {
+        EXPECT_EQ(odd.rec.starts[f].frame, f);
+        EXPECT_EQ(odd.rec.starts[f].time, all.rec.starts[f].time);
+        EXPECT_EQ(odd.rec.starts[f].time, pclk(f * frame));
+        EXPECT_EQ(odd.rec.ends[f].time, all.rec.ends[f].time);
+    }
+    EXPECT_EQ(odd.sensor.frames_sent(), 4u);
+    // Rows of frames 1 and 3 only, each as the other sensor sent it: time, index, bytes.
+    ASSERT_EQ(all.rec.rows.size(), 4u * 480);
+    ASSERT_EQ(odd.rec.rows.size(), 2u * 480);
+    for (unsigned i = 0; i < odd.rec.rows.size(); ++i) {
+        const auto& got = odd.rec.rows[i];
+        const auto& want = all.rec.rows[(i < 480 ? 480 : 3 * 480) + i % 480];
+        ASSERT_EQ(got.frame, want.frame) << i;
+        ASSERT_EQ(got.index, want.index) << i;
+        ASSERT_EQ(got.time, want.time) << i;
+        ASSERT_EQ(got.bytes, want.bytes) << i;
+    }
+    // The source moved on through the frames nobody sampled: frame 3 shows picture 3.
+    expect_frame(odd.rec, 3, false, [&](unsigned r, unsigned c) { return word555(pics[3].at<cv::Vec3b>(r, c)); });
+    EXPECT_EQ(odd.sensor.conversions(), 2u);
+    EXPECT_EQ(all.sensor.conversions(), 4u);
+}
+
+TEST(ov7720, a_frame_nobody_samples_reads_nothing_from_the_source) {
+    auto src = std::make_unique<counting_source>();
+    for (int i = 0; i < 3; ++i) src->pictures.push_back(random_picture(640, 480, 30 + i));
+    src->id = [](uint64_t n) { return n; };
+    counting_source& s = *src;
+    picky_bench b("b", std::move(src), [](std::size_t f) { return f == 2; });
+    b.sensor.write_register(ov::COM7, ov::COM7_VGA_RGB555);
+    hvp::testing::run([&] { wait(pclk(3 * frame) + sc_time(1, SC_US)); });
+    EXPECT_EQ(s.asked, std::vector<uint64_t>{2});
+    expect_frame(b.rec, 2, false, [&](unsigned r, unsigned c) { return word555(s.pictures[2].at<cv::Vec3b>(r, c)); });
+}
+
+TEST(ov7720, the_same_picture_with_the_same_settings_is_converted_once) {
+    // Frames 0..2 are one picture, frame 3 another; mirror comes on at frame 2.
+    auto src = std::make_unique<counting_source>();
+    const cv::Mat a = random_picture(640, 480, 40), c = random_picture(640, 480, 41);
+    src->pictures = {a, a, a, c};
+    src->id = [](uint64_t n) { return n < 3 ? 7u : 8u; };
+    counting_source& s = *src;
+    bench b("b", std::move(src));
+    b.sensor.write_register(ov::COM7, ov::COM7_VGA_RGB555);
+    hvp::testing::run([&] {
+        wait(pclk(2 * frame) - sc_time(1, SC_US));
+        b.sensor.write_register(ov::COM3, ov::COM3_MIRROR);
+        wait(pclk(2 * frame) + sc_time(2, SC_US));
+    });
+    EXPECT_EQ(s.asked, (std::vector<uint64_t>{0, 2, 3}));
+    EXPECT_EQ(b.sensor.conversions(), 3u);
+    ASSERT_EQ(b.rec.rows.size(), 4u * 480);
+    expect_frame(b.rec, 0, false, [&](unsigned r, unsigned col) { return word555(a.at<cv::Vec3b>(r, col)); });
+    expect_frame(b.rec, 1, false, [&](unsigned r, unsigned col) { return word555(a.at<cv::Vec3b>(r, col)); });
+    expect_frame(b.rec, 2, false, [&](unsigned r, unsigned col) { return word555(a.at<cv::Vec3b>(r, 639 - col)); });
+    expect_frame(b.rec, 3, false, [&](unsigned r, unsigned col) { return word555(c.at<cv::Vec3b>(r, 639 - col)); });
+}
+
+TEST(ov7720, a_still_picture_is_converted_once_and_sent_every_frame) {
+    bench b("b", hvp::make_scene_source(hvp::stereo_view::left));
+    b.sensor.write_register(ov::COM7, ov::COM7_VGA_RGB555);
+    b.sensor.write_register(ov::COM3, ov::COM3_SWAP_BYTES);
+    const cv::Mat scene = hvp::make_scene_source(hvp::stereo_view::left)->frame(0);
+    hvp::testing::run([&] { wait(pclk(3 * frame) + sc_time(1, SC_US)); });
+    EXPECT_EQ(b.sensor.conversions(), 1u);
+    for (uint64_t f = 0; f < 3; ++f)
+        expect_frame(b.rec, f, true, [&](unsigned r, unsigned c) { return word555(scene.at<cv::Vec3b>(r, c)); });
+}
