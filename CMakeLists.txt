@@ -25,7 +25,7 @@ if(HVP_SANITIZE)
 endif()
 
 find_package(SystemC REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui)  # the last three: imaging/opencv_io.h
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 
 add_subdirectory(core)

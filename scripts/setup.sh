@@ -18,6 +18,7 @@ packages=(
   libopencv-dev
   libboost-program-options-dev
   zlib1g-dev         # CRC-32 and Adler-32 for the fast PNG writer (imaging/png_writer.h)
+  libjpeg-dev libpng-dev  # JPEG and PNG read without OpenCV's codecs (imaging/src/picture_io.cpp)
   libgtest-dev
   libbenchmark-dev
   opencv-doc         # real 640x480 stereo pairs used by some tests (left01.jpg ...)

@@ -7,6 +7,7 @@
 //   harris-vp --left a.png --right b.png --frames 3 --out run1
 #include "hvp/fw/harris_job.h"
 #include "imaging/corners_io.h"
+#include "imaging/opencv_io.h"
 #include "ml501_board.h"
 #include "run_report.h"
 #include "scene_pacing.h"
@@ -135,6 +136,14 @@ int sc_main(int argc, char** argv) {
         if (sources[i]->frame_count() < o.frames)
             usage_error(std::string(i ? "--right: " : "--left: ") + sources[i]->describe() + " has " +
                         std::to_string(sources[i]->frame_count()) + " frames, --frames asks for " + std::to_string(o.frames));
+    }
+    // The window is OpenCV's highgui, which is loaded only for it (imaging/opencv_io.h).
+    if (o.window) {
+        try {
+            imaging::opencv();
+        } catch (const std::exception& e) {
+            usage_error(std::string("--window: ") + e.what());
+        }
     }
     set_log_level(o.log_level);
 

@@ -1,7 +1,6 @@
 #include "imaging/corners_io.h"
 #include "imaging/rgb555.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <fstream>
@@ -29,16 +28,6 @@ void mark_corners(cv::Mat& bgr, const std::vector<harris::corner>& corners) {
     for (const auto& c : corners)
         cv::rectangle(bgr, cv::Point(c.col - 2, c.row - 2), cv::Point(c.col + 2, c.row + 2), cv::Scalar(0, 0, 255), 1,
                       cv::LINE_8);
-}
-
-void save_picture(const std::string& path, const cv::Mat& picture) {
-    bool ok = false;
-    try {
-        ok = cv::imwrite(path, picture);
-    } catch (const cv::Exception& e) {
-        throw image_error(path + ": cannot be written (" + e.msg + ")");
-    }
-    if (!ok) throw image_error(path + ": cannot be written");
 }
 
 }  // namespace imaging

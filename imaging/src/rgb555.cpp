@@ -1,9 +1,6 @@
 #include "imaging/rgb555.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include <fstream>
 
 namespace imaging {
 
@@ -41,13 +38,6 @@ cv::Mat to_bgr(const harris::image555& frame) {
         }
     }
     return out;
-}
-
-cv::Mat load_picture(const std::string& path) {
-    if (!std::ifstream(path).good()) throw image_error(path + ": no such file or not readable");
-    cv::Mat m = cv::imread(path, cv::IMREAD_COLOR);
-    if (m.empty()) throw image_error(path + ": not a picture OpenCV can read");
-    return m;
 }
 
 cv::Mat fit_to(const cv::Mat& picture, int w, int h) {

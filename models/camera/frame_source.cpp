@@ -1,10 +1,8 @@
 #include "frame_source.h"
 
+#include "imaging/opencv_io.h"
 #include "imaging/rgb555.h"
 #include "imaging/scene.h"
-
-#include <opencv2/videoio.hpp>
-#include <opencv2/videoio/registry.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -101,7 +99,7 @@ public:
         // and the frame count is a contract (asking past the end is an error).
         uint64_t n = 0;
         cv::Mat m;
-        while (cap_.read(m) && !m.empty()) ++n;
+        while (cap_->read(m)) ++n;
         if (n == 0) throw frame_source_error(path + ": not a video OpenCV can read (no frame decoded)");
         count_ = limit(n, max_frames, what_);
         open();
@@ -113,7 +111,7 @@ public:
         if (n < next_) open();  // going back: decode again from the start
         cv::Mat m;
         while (next_ <= n) {
-            if (!cap_.read(m) || m.empty())
+            if (!cap_->read(m))
                 throw frame_source_error(what_ + ": frame " + std::to_string(next_) + " could not be decoded");
             ++next_;
         }
@@ -124,16 +122,21 @@ public:
 
 private:
     void open() {
-        cap_.release();
-        // FFmpeg when OpenCV has it: deterministic, and it fails cleanly on a non-video,
-        // where CAP_ANY would also try GStreamer and the image-sequence reader.
-        const int api = cv::videoio_registry::hasBackend(cv::CAP_FFMPEG) ? cv::CAP_FFMPEG : cv::CAP_ANY;
-        if (!cap_.open(path_, api)) throw frame_source_error(path_ + ": not a video OpenCV can read");
+        cap_.reset();
+        // OpenCV's video reader lives in a module loaded on first use (imaging/opencv_io.h).
+        const imaging::opencv_io* io = nullptr;
+        try {
+            io = &imaging::opencv();
+        } catch (const imaging::image_error& e) {
+            throw frame_source_error(path_ + ": " + e.what());
+        }
+        cap_ = io->open_video(path_);
+        if (!cap_) throw frame_source_error(path_ + ": not a video OpenCV can read");
         next_ = 0;
         last_.release();
     }
     std::string path_, what_;
-    cv::VideoCapture cap_;
+    std::unique_ptr<imaging::video_reader> cap_;
     uint64_t count_ = 0, next_ = 0;
     cv::Mat last_;
 };

@@ -2,10 +2,10 @@
 #include "ch7301c_regs.h"
 
 #include "imaging/corners_io.h"
+#include "imaging/opencv_io.h"
 #include "imaging/png_writer.h"
 #include "imaging/rgb555.h"
 
-#include <opencv2/highgui.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -41,6 +41,14 @@ ch7301c::ch7301c(sc_core::sc_module_name name, ch7301c_output output)
         std::filesystem::create_directories(output_.dir, ec);
         if (ec || !std::filesystem::is_directory(output_.dir))
             throw std::runtime_error(output_.dir + ": output folder cannot be created (" + ec.message() + ")");
+    }
+    // The window needs OpenCV's highgui, in a module loaded only for it (imaging/opencv_io.h).
+    if (output_.window) {
+        try {
+            imaging::opencv();
+        } catch (const imaging::image_error& e) {
+            throw std::runtime_error(std::string(this->name()) + ": no window: " + e.what());
+        }
     }
 }
 
@@ -104,10 +112,7 @@ bool ch7301c::present(const harris::image555& picture, uint32_t pixel_clock_hz, 
             }
         }
     }
-    if (output_.window) {
-        cv::imshow(name(), last_);
-        cv::waitKey(1);
-    }
+    if (output_.window) imaging::opencv().show(name(), last_);  // loaded by the constructor
     if (on_frame_) on_frame_(frame{emitted_, tag, last_, path});
     ++emitted_;
     return true;

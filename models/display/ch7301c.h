@@ -39,7 +39,8 @@ public:
     // File name (inside ch7301c_output::dir) for a frame; "" = do not save it.
     using namer_fn = std::function<std::string(uint64_t index, uint32_t tag)>;
 
-    // Throws std::runtime_error when output.dir cannot be created.
+    // Throws std::runtime_error when output.dir cannot be created, or when a window is
+    // asked for and OpenCV's highgui module (imaging/opencv_io.h) cannot be loaded.
     ch7301c(sc_core::sc_module_name name, ch7301c_output output = {});
 
     // The register file (also what the I2C slave, at ch7301c_regs::i2c_address, calls).

@@ -172,6 +172,27 @@ TEST(e2e, bad_input_gives_one_line_and_status_2) {
     }
 }
 
+TEST(e2e, window_without_the_opencv_module_is_one_line_naming_it_and_status_2) {
+    const auto r = run("HVP_OPENCV_IO=/no/libhvp_opencv_io.so " + std::string(HARRIS_VP), "--window --out " + scratch("window").string());
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("harris-vp: --window: OpenCV I/O module /no/libhvp_opencv_io.so cannot be loaded (", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    // Without --window the module is not needed for the built-in scene, JPEG or PNG.
+    const fs::path out = scratch("no_module");
+    const fs::path png = scratch("no_module_left.png");
+    cv::imwrite(png.string(), hvp::make_scene_source(hvp::stereo_view::left)->frame(0));
+    EXPECT_EQ(run("HVP_OPENCV_IO=/no/libhvp_opencv_io.so " + std::string(HARRIS_VP), "--quiet --left " + png.string() + " --out " + out.string()).status, 0);
+}
+
+TEST(e2e, harris_vp_does_not_link_opencv_codecs_video_or_gui) {
+    // They are loaded on demand (imaging/opencv_io.h); linked, they cost ~140 ms of startup.
+    const auto r = run("ldd", HARRIS_VP);
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char* lib : {"libopencv_imgcodecs", "libopencv_videoio", "libopencv_highgui", "libQt5", "libgdal"})
+        EXPECT_EQ(r.out.find(lib), std::string::npos) << lib;
+    EXPECT_NE(r.out.find("libopencv_core"), std::string::npos);
+}
+
 TEST(e2e, help_lists_every_option_with_its_default) {
     const auto r = run(HARRIS_VP, "--help");
     EXPECT_EQ(r.status, 0);

@@ -22,8 +22,14 @@ harris::image555 to_rgb555(const cv::Mat& picture);
 // RGB555 back to 8-bit BGR for viewing: c5 << 3 | c5 >> 2 (full range).
 cv::Mat to_bgr(const harris::image555& frame);
 
-// Reads any picture OpenCV reads, as 8-bit BGR; throws image_error naming the path.
+// Reads any picture OpenCV reads, as 8-bit BGR, exactly as cv::imread(IMREAD_COLOR);
+// throws image_error naming the path. JPEG and PNG are decoded without OpenCV's
+// codecs (decode_jpeg_png), the rest through imaging::opencv() (opencv_io.h).
 cv::Mat load_picture(const std::string& path);
+// The picture when the file is a JPEG or PNG that the built-in decoders take whole
+// (no EXIF, not CMYK; 8-bit grey or RGB PNG without transparency or interlacing),
+// else empty: load_picture then asks OpenCV.
+cv::Mat decode_jpeg_png(const std::string& path);
 
 // Resizes to w x h with INTER_AREA when the size differs.
 cv::Mat fit_to(const cv::Mat& picture, int w, int h);
