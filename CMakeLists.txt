@@ -27,6 +27,10 @@ endif()
 find_package(SystemC REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui)  # the last three: imaging/opencv_io.h
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+# Pictures read and written without OpenCV's codecs (imaging/).
+find_package(ZLIB REQUIRED)
+find_package(JPEG REQUIRED)
+find_package(PNG REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(imaging)

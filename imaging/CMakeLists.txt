@@ -6,10 +6,6 @@
 # dependencies they cost every process ~140 ms of dynamic linking. JPEG and PNG
 # are decoded with libjpeg and libpng; the rest of OpenCV's I/O is the module
 # hvp_opencv_io, dlopen()ed on first use (include/imaging/opencv_io.h).
-find_package(ZLIB REQUIRED)
-find_package(JPEG REQUIRED)
-find_package(PNG REQUIRED)
-
 add_library(hvp_opencv_io MODULE src/opencv_io_module.cpp)
 target_include_directories(hvp_opencv_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hvp_opencv_io PRIVATE opencv_core opencv_imgcodecs opencv_videoio opencv_highgui)

@@ -20,21 +20,44 @@ void put32(uint8_t* p, uint32_t v) {
 
 constexpr std::size_t max_stored_block = 65535;  // LEN of a stored deflate block is 16 bits
 
-}  // namespace
+constexpr uint32_t adler_mod = 65521;
+constexpr std::size_t adler_lanes = 32;
+// Blocks of 32 bytes per reduction: the lane sums below stay far inside 32 bits
+// (T < 32 x 255 x blocks^2 / 2 ~ 1.2e8 at 173 blocks; zlib's NMAX is 5552 bytes).
+constexpr std::size_t adler_blocks = 5536 / adler_lanes;
 
-std::vector<uint8_t> encode_png_stored(const cv::Mat& picture) {
-    if (picture.empty()) throw image_error("empty picture");
-    if (picture.depth() != CV_8U) throw image_error("picture is not 8 bits per channel");
-    const int ch = picture.channels();
-    if (ch != 1 && ch != 3 && ch != 4) throw image_error("picture has " + std::to_string(ch) + " channels");
-    const std::size_t w = std::size_t(picture.cols), h = std::size_t(picture.rows);
+// For n = 32 k bytes b[j][i]: s1 += sum b; s2 += n s1 + sum_j sum_i (n - 32 j - i) b[j][i]
+// = n s1 + 32 sum_j S_j[i] - sum_i i S[i], with S_j the lane sums up to block j.
+__attribute__((target_clones("avx2", "default")))
+void adler_blocks_of_32(uint32_t& s1, uint32_t& s2, const uint8_t* p, std::size_t blocks) {
+    uint32_t S[adler_lanes] = {}, T[adler_lanes] = {};
+    for (std::size_t j = 0; j < blocks; ++j, p += adler_lanes)
+        for (std::size_t i = 0; i < adler_lanes; ++i) {
+            S[i] += p[i];
+            T[i] += S[i];
+        }
+    uint64_t sum = 0, weighted = 0, lanes = 0;
+    for (std::size_t i = 0; i < adler_lanes; ++i) {
+        sum += S[i];
+        weighted += uint64_t(i) * S[i];
+        lanes += T[i];
+    }
+    const uint64_t n = uint64_t(blocks) * adler_lanes;
+    s2 = uint32_t((s2 + n * s1 + adler_lanes * lanes - weighted) % adler_mod);
+    s1 = uint32_t((s1 + sum) % adler_mod);
+}
+
+// The PNG of a w x h picture of `ch` 8-bit channels (1 grey, 3 RGB, 4 RGBA) whose
+// row r, in PNG channel order, fill(r, dst) writes to dst.
+template <class Fill>
+void encode(std::size_t w, std::size_t h, int ch, Fill fill, std::vector<uint8_t>& out) {
     const std::size_t line = 1 + w * ch;  // filter byte, then the pixels
     const std::size_t raw = line * h;
     const std::size_t blocks = (raw + max_stored_block - 1) / max_stored_block;
     const std::size_t zlen = 2 + raw + 5 * blocks + 4;  // header, data, block headers, Adler-32
 
     static const uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-    std::vector<uint8_t> out(8 + (12 + 13) + (12 + zlen) + 12);
+    out.resize(8 + (12 + 13) + (12 + zlen) + 12);
     uint8_t* p = out.data();
     std::memcpy(p, signature, 8);
     p += 8;
@@ -50,18 +73,26 @@ std::vector<uint8_t> encode_png_stored(const cv::Mat& picture) {
     put32(p + 21, uint32_t(crc32(0, p + 4, 17)));
     p += 25;
 
-    // IDAT: one zlib stream of stored blocks. The rows are laid out in PNG order
-    // (RGB) straight into the stream, jumping over each block header's 5 bytes.
+    // IDAT: one zlib stream of stored blocks. Each row is made in a small buffer
+    // (hot in the cache for the checksums) and copied into the stream, which jumps
+    // over each block header's 5 bytes.
     put32(p, uint32_t(zlen));
     std::memcpy(p + 4, "IDAT", 4);
-    uint8_t* const idat = p + 4;
+    uLong crc = crc32(0, p + 4, 4);
     uint8_t* z = p + 8;
     z[0] = 0x78;  // deflate, 32 KB window
     z[1] = 0x01;  // no preset dictionary, fastest; (0x78 << 8 | 0x01) % 31 == 0
+    crc = crc32(crc, z, 2);
     z += 2;
-    uLong adler = adler32(0, nullptr, 0);
+    uint32_t adler = 1;
     std::size_t left_in_block = 0, left_total = raw;
-    auto emit = [&](const uint8_t* src, std::size_t n) {  // copies n bytes of the raw stream
+    std::vector<uint8_t> row(line);
+    row[0] = 0;  // filter type 0: none
+    for (std::size_t r = 0; r < h; ++r) {
+        fill(r, row.data() + 1);
+        adler = adler32_update(adler, row.data(), line);
+        const uint8_t* src = row.data();
+        std::size_t n = line;
         while (n > 0) {
             if (left_in_block == 0) {
                 const std::size_t len = std::min(left_total, max_stored_block);
@@ -70,23 +101,72 @@ std::vector<uint8_t> encode_png_stored(const cv::Mat& picture) {
                 z[2] = uint8_t(len >> 8);
                 z[3] = uint8_t(~len);
                 z[4] = uint8_t(~len >> 8);
+                crc = crc32(crc, z, 5);
                 z += 5;
                 left_in_block = len;
             }
             const std::size_t k = std::min(n, left_in_block);
             std::memcpy(z, src, k);
+            crc = crc32(crc, src, uInt(k));
             z += k;
             src += k;
             n -= k;
             left_in_block -= k;
             left_total -= k;
         }
-    };
-    std::vector<uint8_t> row(line);
-    row[0] = 0;  // filter type 0: none
-    for (std::size_t r = 0; r < h; ++r) {
+    }
+    put32(z, uint32_t(adler));
+    crc = crc32(crc, z, 4);
+    z += 4;
+    put32(z, uint32_t(crc));
+    z += 4;
+
+    put32(z, 0);
+    std::memcpy(z + 4, "IEND", 4);
+    put32(z + 8, uint32_t(crc32(0, z + 4, 4)));
+}
+
+void write_file(const std::string& path, const std::vector<uint8_t>& png) {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f) throw image_error(path + ": cannot be written (" + std::strerror(errno) + ")");
+    const bool wrote = std::fwrite(png.data(), 1, png.size(), f) == png.size();
+    const int write_errno = errno;
+    const bool closed = std::fclose(f) == 0;
+    if (!wrote || !closed)
+        throw image_error(path + ": write failed (" + std::strerror(wrote ? errno : write_errno) + ")");
+}
+
+// One buffer per thread, kept: a frame's 900 KB is neither allocated nor zeroed again.
+std::vector<uint8_t>& scratch() {
+    static thread_local std::vector<uint8_t> buffer;
+    return buffer;
+}
+
+}  // namespace
+
+uint32_t adler32_update(uint32_t adler, const uint8_t* p, std::size_t n) {
+    uint32_t s1 = adler & 0xFFFF, s2 = adler >> 16;
+    while (n >= adler_lanes) {
+        const std::size_t blocks = std::min(n / adler_lanes, adler_blocks);
+        adler_blocks_of_32(s1, s2, p, blocks);
+        p += blocks * adler_lanes;
+        n -= blocks * adler_lanes;
+    }
+    for (; n > 0; --n) {
+        s1 = (s1 + *p++) % adler_mod;
+        s2 = (s2 + s1) % adler_mod;
+    }
+    return s2 << 16 | s1;
+}
+
+void encode_png_stored(const cv::Mat& picture, std::vector<uint8_t>& out) {
+    if (picture.empty()) throw image_error("empty picture");
+    if (picture.depth() != CV_8U) throw image_error("picture is not 8 bits per channel");
+    const int ch = picture.channels();
+    if (ch != 1 && ch != 3 && ch != 4) throw image_error("picture has " + std::to_string(ch) + " channels");
+    const std::size_t w = std::size_t(picture.cols);
+    encode(w, std::size_t(picture.rows), ch, [&](std::size_t r, uint8_t* d) {
         const uint8_t* s = picture.ptr<uint8_t>(int(r));
-        uint8_t* d = row.data() + 1;
         if (ch == 1) {
             std::memcpy(d, s, w);
         } else if (ch == 3) {
@@ -103,31 +183,40 @@ std::vector<uint8_t> encode_png_stored(const cv::Mat& picture) {
                 d[3] = s[3];
             }
         }
-        adler = adler32(adler, row.data(), uInt(line));
-        emit(row.data(), line);
-    }
-    put32(z, uint32_t(adler));
-    z += 4;
-    put32(z, uint32_t(crc32(0, idat, uInt(z - idat))));
-    z += 4;
+    }, out);
+}
 
-    put32(z, 0);
-    std::memcpy(z + 4, "IEND", 4);
-    put32(z + 8, uint32_t(crc32(0, z + 4, 4)));
-    z += 12;
-    out.resize(std::size_t(z - out.data()));
+std::vector<uint8_t> encode_png_stored(const cv::Mat& picture) {
+    std::vector<uint8_t> out;
+    encode_png_stored(picture, out);
     return out;
 }
 
+void encode_png_stored(const harris::image555& frame, std::vector<uint8_t>& out) {
+    if (frame.width == 0 || frame.height == 0 || frame.pixels.size() != frame.width * frame.height)
+        throw image_error("empty or inconsistent RGB555 frame");
+    uint8_t expand[32];  // c5 << 3 | c5 >> 2, as to_bgr
+    for (unsigned c5 = 0; c5 < 32; ++c5) expand[c5] = uint8_t((c5 << 3) | (c5 >> 2));
+    const std::size_t w = frame.width;
+    encode(w, frame.height, 3, [&](std::size_t r, uint8_t* d) {
+        const harris::rgb555* s = &frame.pixels[r * w];
+        for (std::size_t c = 0; c < w; ++c, d += 3) {
+            const harris::rgb555 p = s[c];
+            d[0] = expand[harris::red5(p)];
+            d[1] = expand[harris::green5(p)];
+            d[2] = expand[harris::blue5(p)];
+        }
+    }, out);
+}
+
 void write_png_fast(const std::string& path, const cv::Mat& picture) {
-    const std::vector<uint8_t> png = encode_png_stored(picture);
-    std::FILE* f = std::fopen(path.c_str(), "wb");
-    if (!f) throw image_error(path + ": cannot be written (" + std::strerror(errno) + ")");
-    const bool wrote = std::fwrite(png.data(), 1, png.size(), f) == png.size();
-    const int write_errno = errno;
-    const bool closed = std::fclose(f) == 0;
-    if (!wrote || !closed)
-        throw image_error(path + ": write failed (" + std::strerror(wrote ? errno : write_errno) + ")");
+    encode_png_stored(picture, scratch());
+    write_file(path, scratch());
+}
+
+void write_png_fast(const std::string& path, const harris::image555& frame) {
+    encode_png_stored(frame, scratch());
+    write_file(path, scratch());
 }
 
 }  // namespace imaging

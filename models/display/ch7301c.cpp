@@ -83,13 +83,22 @@ std::string ch7301c::config_problem(uint32_t f) const {
     return "";
 }
 
+const cv::Mat& ch7301c::last_frame() const {
+    if (!bgr_made_ && !shown_.pixels.empty()) {
+        last_ = imaging::to_bgr(shown_);
+        bgr_made_ = true;
+    }
+    return last_;
+}
+
 bool ch7301c::present(const harris::image555& picture, uint32_t pixel_clock_hz, uint32_t tag) {
     const std::string problem = config_problem(pixel_clock_hz);
     if (!problem.empty()) {
         SC_REPORT_WARNING(msg, (std::string(name()) + ": no DVI output: " + problem).c_str());
         return false;
     }
-    last_ = imaging::to_bgr(picture);
+    shown_ = picture;
+    bgr_made_ = false;
     std::string path;
     if (!output_.dir.empty()) {
         std::string file;
@@ -104,16 +113,16 @@ bool ch7301c::present(const harris::image555& picture, uint32_t pixel_clock_hz, 
             path = (std::filesystem::path(output_.dir) / file).string();
             try {
                 // PNGs (every name the board uses) go out uncompressed: fast (imaging/png_writer.h).
-                if (is_png(file)) imaging::write_png_fast(path, last_);
-                else imaging::save_picture(path, last_);
+                if (is_png(file)) imaging::write_png_fast(path, shown_);
+                else imaging::save_picture(path, last_frame());
             } catch (const imaging::image_error& e) {
                 SC_REPORT_ERROR(msg, (std::string(name()) + ": " + e.what()).c_str());
                 path.clear();
             }
         }
     }
-    if (output_.window) imaging::opencv().show(name(), last_);  // loaded by the constructor
-    if (on_frame_) on_frame_(frame{emitted_, tag, last_, path});
+    if (output_.window) imaging::opencv().show(name(), last_frame());  // loaded by the constructor
+    if (on_frame_) on_frame_(frame{emitted_, tag, last_frame(), path});
     ++emitted_;
     return true;
 }

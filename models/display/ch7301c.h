@@ -57,13 +57,17 @@ public:
     void on_frame(frame_fn fn) { on_frame_ = std::move(fn); }
     void set_namer(namer_fn fn) { namer_ = std::move(fn); }
     uint64_t frames_emitted() const { return emitted_; }
-    const cv::Mat& last_frame() const { return last_; }
+    // The last emitted frame as 8-bit BGR (made when first asked for: saving a PNG
+    // needs no BGR picture).
+    const cv::Mat& last_frame() const;
 
 private:
     ch7301c_output output_;
     std::array<uint8_t, 256> regs_{};
     uint64_t emitted_ = 0;
-    cv::Mat last_;
+    harris::image555 shown_;       // the last emitted frame
+    mutable cv::Mat last_;         // shown_ as BGR, when bgr_made_
+    mutable bool bgr_made_ = false;
     frame_fn on_frame_;
     namer_fn namer_;
 };

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <zlib.h>
 
 #include <filesystem>
 #include <string>
@@ -85,4 +86,40 @@ TEST(png_writer, pictures_it_cannot_encode_are_refused) {
     EXPECT_THROW(imaging::encode_png_stored(cv::Mat()), imaging::image_error);
     EXPECT_THROW(imaging::encode_png_stored(cv::Mat(4, 4, CV_16UC3, cv::Scalar(1, 2, 3))), imaging::image_error);
     EXPECT_THROW(imaging::encode_png_stored(cv::Mat(4, 4, CV_8UC2, cv::Scalar(1, 2))), imaging::image_error);
+}
+
+TEST(png_writer, an_rgb555_frame_reads_back_as_to_bgr_widens_it) {
+    temp_dir d;
+    harris::image555 frame(640, 480);
+    cv::RNG rng(8);
+    for (auto& p : frame.pixels) p = harris::rgb555(rng.uniform(0, 0x8000));  // bit 15 clear, every 5-bit value
+    frame.pixels[0] = 0x7FFF;
+    frame.pixels[1] = 0;
+    const std::string file = (d.path / "f555.png").string();
+    imaging::write_png_fast(file, frame);
+    const cv::Mat back = cv::imread(file, cv::IMREAD_UNCHANGED);
+    EXPECT_TRUE(identical(back, imaging::to_bgr(frame)));
+    EXPECT_EQ(back.at<cv::Vec3b>(0, 0), cv::Vec3b(255, 255, 255));
+    EXPECT_EQ(back.at<cv::Vec3b>(0, 1), cv::Vec3b(0, 0, 0));
+    EXPECT_EQ(fs::file_size(file), 922218u);
+    // The same bytes as the BGR picture's PNG, through a reused buffer.
+    std::vector<uint8_t> a, b(5, 0xAB);
+    imaging::encode_png_stored(frame, a);
+    imaging::encode_png_stored(imaging::to_bgr(frame), b);
+    EXPECT_EQ(a, b);
+    EXPECT_THROW(imaging::encode_png_stored(harris::image555(), a), imaging::image_error);
+}
+
+TEST(png_writer, adler32_equals_zlib_s_at_every_length_and_the_largest_bytes) {
+    std::vector<uint8_t> data(200000);
+    cv::RNG rng(9);
+    for (auto& b : data) b = uint8_t(rng.uniform(0, 256));
+    for (std::size_t n : {0, 1, 31, 32, 33, 63, 64, 5535, 5536, 5537, 5552, 5553, 65535, 200000}) {
+        EXPECT_EQ(imaging::adler32_update(1, data.data(), n), uint32_t(adler32(1, data.data(), uInt(n)))) << n;
+        // Continuing from another checksum, as the writer does row by row.
+        const uint32_t start = uint32_t(adler32(1, data.data() + n / 3, uInt(n / 2)));
+        EXPECT_EQ(imaging::adler32_update(start, data.data(), n), uint32_t(adler32(start, data.data(), uInt(n)))) << n;
+    }
+    const std::vector<uint8_t> ff(100000, 0xFF);  // the sums' worst case
+    EXPECT_EQ(imaging::adler32_update(0xFFF0FFF0u, ff.data(), ff.size()), uint32_t(adler32(0xFFF0FFF0u, ff.data(), uInt(ff.size()))));
 }
