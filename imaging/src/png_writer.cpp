@@ -1,6 +1,7 @@
 #include "imaging/png_writer.h"
 #include "imaging/rgb555.h"
 
+#include <immintrin.h>
 #include <zlib.h>
 
 #include <cerrno>
@@ -107,7 +108,7 @@ void encode(std::size_t w, std::size_t h, int ch, Fill fill, std::vector<uint8_t
             }
             const std::size_t k = std::min(n, left_in_block);
             std::memcpy(z, src, k);
-            crc = crc32(crc, src, uInt(k));
+            crc = crc32_update(uint32_t(crc), src, k);
             z += k;
             src += k;
             n -= k;
@@ -142,7 +143,51 @@ std::vector<uint8_t>& scratch() {
     return buffer;
 }
 
+// CRC-32 by folding (Intel, "Fast CRC Computation for Generic Polynomials Using
+// PCLMULQDQ"; the constants of the bit-reflected CRC-32 as Linux's crc32-pclmul
+// uses them): four 128-bit lanes fold 64 bytes at a time, then into one, then
+// 16 bytes at a time. The 16 bytes left have the same CRC as all that was folded,
+// which zlib computes, and zlib takes the tail. Needs n >= 64.
+__attribute__((target("pclmul,sse4.1"))) __m128i fold(__m128i x, __m128i k, __m128i next) {
+    return _mm_xor_si128(_mm_xor_si128(_mm_clmulepi64_si128(x, k, 0x00), _mm_clmulepi64_si128(x, k, 0x11)), next);
+}
+
+__attribute__((target("pclmul,sse4.1"))) uint32_t crc32_folded(uint32_t crc, const uint8_t* p, std::size_t n) {
+    const __m128i k12 = _mm_set_epi64x(0x1c6e41596, 0x154442bd4);  // x^(512+-32) mod P, reflected
+    const __m128i k34 = _mm_set_epi64x(0x0ccaa009e, 0x1751997d0);  // x^(128+-32) mod P, reflected
+    auto load = [](const uint8_t* q) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(q)); };
+    // zlib's crc32(c, M) is the raw CRC of M from state ~c, which is the raw CRC from
+    // 0 of M with ~c XORed into its first four bytes.
+    __m128i x0 = _mm_xor_si128(load(p), _mm_cvtsi32_si128(int(~crc))), x1 = load(p + 16), x2 = load(p + 32),
+            x3 = load(p + 48);
+    p += 64;
+    n -= 64;
+    for (; n >= 64; p += 64, n -= 64) {
+        x0 = fold(x0, k12, load(p));
+        x1 = fold(x1, k12, load(p + 16));
+        x2 = fold(x2, k12, load(p + 32));
+        x3 = fold(x3, k12, load(p + 48));
+    }
+    __m128i x = fold(fold(fold(x0, k34, x1), k34, x2), k34, x3);
+    for (; n >= 16; p += 16, n -= 16) x = fold(x, k34, load(p));
+    uint8_t rest[16];
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(rest), x);
+    // The raw CRC from 0 of `rest`, as zlib gives it: crc32(~0, rest) = ~raw(0, rest).
+    const uint32_t c = uint32_t(crc32(0xFFFFFFFFul, rest, 16));
+    return uint32_t(crc32(c, p, uInt(n)));
+}
+
+bool has_pclmul() {
+    static const bool yes = __builtin_cpu_supports("pclmul") && __builtin_cpu_supports("sse4.1");
+    return yes;
+}
+
 }  // namespace
+
+uint32_t crc32_update(uint32_t crc, const uint8_t* p, std::size_t n) {
+    if (n >= 64 && has_pclmul()) return crc32_folded(crc, p, n);
+    return uint32_t(crc32(crc, p, uInt(n)));
+}
 
 uint32_t adler32_update(uint32_t adler, const uint8_t* p, std::size_t n) {
     uint32_t s1 = adler & 0xFFFF, s2 = adler >> 16;

@@ -107,7 +107,9 @@ bool display_controller::read_row(uint32_t y, uint32_t width, harris::image555& 
         }
     }
     // 16-bit little-endian words; bit 15 is not a colour bit.
-    for (uint32_t x = 0; x < width; ++x) img.at(y, x) = uint16_t((row_[2 * x] | row_[2 * x + 1] << 8) & 0x7FFF);
+    const uint8_t* src = row_.data();
+    harris::rgb555* dst = &img.pixels[std::size_t(y) * width];
+    for (uint32_t x = 0; x < width; ++x) dst[x] = uint16_t((src[2 * x] | src[2 * x + 1] << 8) & 0x7FFF);
     if (delay > sc_core::SC_ZERO_TIME) wait(delay);
     return true;
 }

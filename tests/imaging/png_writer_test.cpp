@@ -123,3 +123,16 @@ TEST(png_writer, adler32_equals_zlib_s_at_every_length_and_the_largest_bytes) {
     const std::vector<uint8_t> ff(100000, 0xFF);  // the sums' worst case
     EXPECT_EQ(imaging::adler32_update(0xFFF0FFF0u, ff.data(), ff.size()), uint32_t(adler32(0xFFF0FFF0u, ff.data(), uInt(ff.size()))));
 }
+
+TEST(png_writer, crc32_equals_zlib_s_at_every_length) {
+    std::vector<uint8_t> data(200000);
+    cv::RNG rng(10);
+    for (auto& b : data) b = uint8_t(rng.uniform(0, 256));
+    for (std::size_t n : {0, 1, 15, 16, 17, 63, 64, 65, 79, 80, 127, 128, 129, 1921, 65535, 200000})
+        for (uint32_t start : {0u, 0xFFFFFFFFu, 0x12345678u}) {
+            EXPECT_EQ(imaging::crc32_update(start, data.data(), n), uint32_t(crc32(start, data.data(), uInt(n))))
+                << n << " from " << start;
+            EXPECT_EQ(imaging::crc32_update(start, data.data() + 3, n), uint32_t(crc32(start, data.data() + 3, uInt(n))))
+                << n << " unaligned, from " << start;
+        }
+}

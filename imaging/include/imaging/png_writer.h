@@ -27,6 +27,9 @@ void encode_png_stored(const harris::image555& frame, std::vector<uint8_t>& out)
 // The Adler-32 checksum of zlib (adler32(adler, p, n) in zlib.h, start with 1), in
 // a form the compiler vectorises: several times faster than zlib 1.2's loop.
 uint32_t adler32_update(uint32_t adler, const uint8_t* p, std::size_t n);
+// zlib's CRC-32 (crc32(crc, p, n), start with 0), folded with carry-less multiplies
+// where the CPU has them (PCLMULQDQ), else zlib's.
+uint32_t crc32_update(uint32_t crc, const uint8_t* p, std::size_t n);
 
 // Writes the PNG to path; throws image_error naming the path (and the reason)
 // when it cannot be written.
