@@ -62,14 +62,20 @@ void harris_job::i2c_cmd(unsigned bus, uint32_t cmd, const char* what) {
     }
 }
 
-void harris_job::i2c_write(unsigned bus, uint8_t dev, uint8_t reg, uint8_t value) {
+// START for writing to `dev`, then the register address: how both accesses begin.
+void harris_job::i2c_select(unsigned bus, uint8_t dev, uint8_t reg) {
     using namespace i2c_regs;
     const uint32_t base = i2c_base[bus];
     hal_.write32(base + ADDR, dev);
     i2c_cmd(bus, CMD_START, ("address " + hex(dev)).c_str());
     hal_.write32(base + TXDATA, reg);
     i2c_cmd(bus, CMD_WRITE, ("register " + hex(reg)).c_str());
-    hal_.write32(base + TXDATA, value);
+}
+
+void harris_job::i2c_write(unsigned bus, uint8_t dev, uint8_t reg, uint8_t value) {
+    using namespace i2c_regs;
+    i2c_select(bus, dev, reg);
+    hal_.write32(i2c_base[bus] + TXDATA, value);
     i2c_cmd(bus, CMD_WRITE, ("value for register " + hex(reg)).c_str());
     i2c_cmd(bus, CMD_STOP, "stop");
 }
@@ -78,10 +84,7 @@ uint8_t harris_job::i2c_read(unsigned bus, uint8_t dev, uint8_t reg) {
     using namespace i2c_regs;
     const uint32_t base = i2c_base[bus];
     // SCCB has no repeated start: write the register address, stop, then read.
-    hal_.write32(base + ADDR, dev);
-    i2c_cmd(bus, CMD_START, ("address " + hex(dev)).c_str());
-    hal_.write32(base + TXDATA, reg);
-    i2c_cmd(bus, CMD_WRITE, ("register " + hex(reg)).c_str());
+    i2c_select(bus, dev, reg);
     i2c_cmd(bus, CMD_STOP, "stop");
     hal_.write32(base + ADDR, dev | ADDR_READ);
     i2c_cmd(bus, CMD_START, ("address " + hex(dev) + " for reading").c_str());

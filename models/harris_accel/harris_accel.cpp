@@ -188,7 +188,6 @@ bool harris_accel::run_shared(const job& j, phase_stats& st) {
     p.threshold = j.threshold;
 
     std::vector<uint8_t> in(sh.in_bytes);
-    std::vector<uint16_t> px(w);
     std::vector<int32_t> xx(w), yy(w), xy(w);
     std::vector<uint32_t> cm(w);
     std::vector<uint64_t> filled(h, 0);
@@ -221,37 +220,36 @@ bool harris_accel::run_shared(const job& j, phase_stats& st) {
     const harris::corner_sink on_corner = [&](const harris::corner& c) { store_corner(j.image, c, st); };
 
     // Input row i goes into the BRs of slot i % slots, and from there into the module.
+    // Input row i is unpacked into the BRs of slot i % slots (16-bit words, as the
+    // modules read them), and the module takes it from there. The values the module
+    // sees are exactly the BRs' (15-bit fields, or the two halves of a CM).
     auto feed = [&](uint32_t i) {
         const unsigned first = (i % slots) * sh.brs_per_row;
+        auto br_words = [&](unsigned k) { return reinterpret_cast<uint16_t*>(feeding_[first + k]->data()); };
         switch (j.phase) {
-        case accel_regs::PHASE_SOGP:
-            layout::unpack_raw(in.data(), w, px.data());
-            feeding_[first]->write(0, px.data(), w * 2);
-            feeding_[first]->read(0, px.data(), w * 2);
-            sogp.push_row(px.data(), w, on_sogp);
+        case accel_regs::PHASE_SOGP: {
+            uint16_t* br = br_words(0);
+            layout::unpack_raw(in.data(), w, br);
+            sogp.push_row(br, w, on_sogp);
             break;
+        }
         case accel_regs::PHASE_CM: {
             layout::unpack_sogp(in.data(), w, xx.data(), yy.data(), xy.data());
-            int32_t* planes[3] = {xx.data(), yy.data(), xy.data()};
-            for (unsigned k = 0; k < 3; ++k) {  // 15-bit fields, one BR each
-                for (uint32_t x = 0; x < w; ++x) px[x] = uint16_t(planes[k][x]);
-                feeding_[first + k]->write(0, px.data(), w * 2);
-                feeding_[first + k]->read(0, px.data(), w * 2);
-                for (uint32_t x = 0; x < w; ++x) planes[k][x] = int32_t(int16_t(px[x] << 1)) >> 1;
+            const int32_t* planes[3] = {xx.data(), yy.data(), xy.data()};
+            for (unsigned k = 0; k < 3; ++k) {  // a 15-bit field in each BR
+                uint16_t* br = br_words(k);
+                const int32_t* v = planes[k];
+                for (uint32_t x = 0; x < w; ++x) br[x] = uint16_t(v[x]);
             }
             cms.push_row(harris::sogp_row{xx.data(), yy.data(), xy.data()}, w, on_cm);
             break;
         }
         default: {
             layout::unpack_cm(in.data(), w, cm.data());
-            for (unsigned k = 0; k < 2; ++k) {  // low and high halves of the 32-bit CM
-                for (uint32_t x = 0; x < w; ++x) px[x] = uint16_t(cm[x] >> (16 * k));
-                feeding_[first + k]->write(0, px.data(), w * 2);
-            }
-            for (unsigned k = 0; k < 2; ++k) {
-                feeding_[first + k]->read(0, px.data(), w * 2);
-                for (uint32_t x = 0; x < w; ++x)
-                    cm[x] = k ? (cm[x] & 0xFFFFu) | (uint32_t(px[x]) << 16) : uint32_t(px[x]);
+            uint16_t *lo = br_words(0), *hi = br_words(1);  // the two halves of the 32-bit CM
+            for (uint32_t x = 0; x < w; ++x) {
+                lo[x] = uint16_t(cm[x]);
+                hi[x] = uint16_t(cm[x] >> 16);
             }
             nms.push_row(cm.data(), w, on_corner);
         }
@@ -401,17 +399,15 @@ bool harris_accel::run_dedicated(const job& j, phase_stats& st) {
 
     // The raw rows go through the SOGP module's own 6 BRs (feeding_[0..5]).
     std::vector<std::vector<uint8_t>> raw(h, std::vector<uint8_t>(l.raw_bytes));
-    std::vector<uint16_t> px(w);
     std::vector<uint64_t> filled(h, 0);
     auto read_row = [&](uint32_t i, uint64_t at) {
         return transfer(tlm::TLM_READ_COMMAND, uint64_t(j.base) + uint64_t(i) * j.stride + l.raw_offset, raw[i].data(),
                         l.raw_bytes, at, filled[i], nullptr, st);
     };
     auto feed = [&](uint32_t i) {
-        layout::unpack_raw(raw[i].data(), w, px.data());
-        feeding_[i % 6]->write(0, px.data(), w * 2);
-        feeding_[i % 6]->read(0, px.data(), w * 2);
-        sogp.push_row(px.data(), w, on_sogp);
+        uint16_t* br = reinterpret_cast<uint16_t*>(feeding_[i % 6]->data());
+        layout::unpack_raw(raw[i].data(), w, br);
+        sogp.push_row(br, w, on_sogp);
         std::vector<uint8_t>().swap(raw[i]);
     };
     // A slot lasts the columns plus the longest drain of the modules that drain each

@@ -90,8 +90,7 @@ bool pack_sogp(const int32_t* xx, const int32_t* yy, const int32_t* xy, std::siz
     for (std::size_t i = 0; i < n; ++i) {
         fits &= xx[i] >= -16384 && xx[i] <= 16383 && yy[i] >= -16384 && yy[i] <= 16383 && xy[i] >= -16384 &&
                 xy[i] <= 16383;
-        w.put(uint32_t(xx[i]) & 0x7FFF, 15);
-        w.put(uint32_t(yy[i]) & 0x7FFF, 15);
+        w.put((uint32_t(xx[i]) & 0x7FFF) | ((uint32_t(yy[i]) & 0x7FFF) << 15), 30);
         w.put(uint32_t(xy[i]) & 0x7FFF, 15);
     }
     w.flush();
@@ -101,8 +100,9 @@ bool pack_sogp(const int32_t* xx, const int32_t* yy, const int32_t* xy, std::siz
 void unpack_sogp(const uint8_t* in, std::size_t n, int32_t* xx, int32_t* yy, int32_t* xy) {
     bit_reader r(in, packed_bytes(uint32_t(n), sogp_bits));
     for (std::size_t i = 0; i < n; ++i) {
-        xx[i] = sign_extend15(r.get(15));
-        yy[i] = sign_extend15(r.get(15));
+        const uint64_t a = r.get(30);
+        xx[i] = sign_extend15(a & 0x7FFF);
+        yy[i] = sign_extend15(a >> 15);
         xy[i] = sign_extend15(r.get(15));
     }
 }

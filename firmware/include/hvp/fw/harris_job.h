@@ -54,6 +54,7 @@ public:
 
 private:
     void i2c_cmd(unsigned bus, uint32_t cmd, const char* what);
+    void i2c_select(unsigned bus, uint8_t dev, uint8_t reg);
     void i2c_write(unsigned bus, uint8_t dev, uint8_t reg, uint8_t value);
     uint8_t i2c_read(unsigned bus, uint8_t dev, uint8_t reg);
     void probe_sensor(unsigned cam);
