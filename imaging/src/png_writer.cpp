@@ -89,23 +89,35 @@ void encode(std::size_t w, std::size_t h, int ch, Fill fill, std::vector<uint8_t
     std::size_t left_in_block = 0, left_total = raw;
     std::vector<uint8_t> row(line);
     row[0] = 0;  // filter type 0: none
+    auto start_block = [&] {
+        const std::size_t len = std::min(left_total, max_stored_block);
+        z[0] = left_total == len ? 1 : 0;  // BFINAL, BTYPE 00
+        z[1] = uint8_t(len);
+        z[2] = uint8_t(len >> 8);
+        z[3] = uint8_t(~len);
+        z[4] = uint8_t(~len >> 8);
+        crc = crc32(crc, z, 5);
+        z += 5;
+        left_in_block = len;
+    };
     for (std::size_t r = 0; r < h; ++r) {
-        fill(r, row.data() + 1);
+        if (left_in_block == 0) start_block();
+        if (left_in_block >= line) {  // most rows: made in place, checksummed while in the cache
+            z[0] = 0;
+            fill(r, z + 1);
+            adler = adler32_update(adler, z, line);
+            crc = crc32_update(uint32_t(crc), z, line);
+            z += line;
+            left_in_block -= line;
+            left_total -= line;
+            continue;
+        }
+        fill(r, row.data() + 1);  // a row across two blocks
         adler = adler32_update(adler, row.data(), line);
         const uint8_t* src = row.data();
         std::size_t n = line;
         while (n > 0) {
-            if (left_in_block == 0) {
-                const std::size_t len = std::min(left_total, max_stored_block);
-                z[0] = left_total == len ? 1 : 0;  // BFINAL, BTYPE 00
-                z[1] = uint8_t(len);
-                z[2] = uint8_t(len >> 8);
-                z[3] = uint8_t(~len);
-                z[4] = uint8_t(~len >> 8);
-                crc = crc32(crc, z, 5);
-                z += 5;
-                left_in_block = len;
-            }
+            if (left_in_block == 0) start_block();
             const std::size_t k = std::min(n, left_in_block);
             std::memcpy(z, src, k);
             crc = crc32_update(uint32_t(crc), src, k);
@@ -240,17 +252,24 @@ std::vector<uint8_t> encode_png_stored(const cv::Mat& picture) {
 void encode_png_stored(const harris::image555& frame, std::vector<uint8_t>& out) {
     if (frame.width == 0 || frame.height == 0 || frame.pixels.size() != frame.width * frame.height)
         throw image_error("empty or inconsistent RGB555 frame");
-    uint8_t expand[32];  // c5 << 3 | c5 >> 2, as to_bgr
-    for (unsigned c5 = 0; c5 < 32; ++c5) expand[c5] = uint8_t((c5 << 3) | (c5 >> 2));
+    // Each RGB555 value's three widened bytes (c5 << 3 | c5 >> 2, as to_bgr) in PNG
+    // order, R in the low byte: one load and one 4-byte store a pixel.
+    static const std::vector<uint32_t> rgb = [] {
+        std::vector<uint32_t> t(1u << 15);
+        auto expand = [](unsigned c5) { return uint32_t((c5 << 3) | (c5 >> 2)); };
+        for (unsigned p = 0; p < t.size(); ++p)
+            t[p] = expand(harris::red5(harris::rgb555(p))) | expand(harris::green5(harris::rgb555(p))) << 8 |
+                   expand(harris::blue5(harris::rgb555(p))) << 16;
+        return t;
+    }();
     const std::size_t w = frame.width;
     encode(w, frame.height, 3, [&](std::size_t r, uint8_t* d) {
         const harris::rgb555* s = &frame.pixels[r * w];
-        for (std::size_t c = 0; c < w; ++c, d += 3) {
-            const harris::rgb555 p = s[c];
-            d[0] = expand[harris::red5(p)];
-            d[1] = expand[harris::green5(p)];
-            d[2] = expand[harris::blue5(p)];
-        }
+        for (std::size_t c = 0; c + 1 < w; ++c, d += 3) std::memcpy(d, &rgb[s[c] & 0x7FFF], 4);  // byte 4 is the next pixel's
+        const uint32_t last = rgb[s[w - 1] & 0x7FFF];
+        d[0] = uint8_t(last);
+        d[1] = uint8_t(last >> 8);
+        d[2] = uint8_t(last >> 16);
     }, out);
 }
 

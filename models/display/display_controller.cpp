@@ -83,7 +83,11 @@ const mode* display_controller::check_config() {
 }
 
 bool display_controller::read_row(uint32_t y, uint32_t width, harris::image555& img) {
-    row_.resize(std::size_t(width) * 2);
+    // The frame buffer's 16-bit little-endian words land straight in the frame's row
+    // (the host is little-endian too); bit 15 is then cleared.
+    static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "frame-buffer words are read in place");
+    harris::rgb555* dst = &img.pixels[std::size_t(y) * width];
+    const unsigned bytes = width * 2;
     sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
     {
         // The payload lives only around the call: nothing of it may be pending in a
@@ -91,9 +95,9 @@ bool display_controller::read_row(uint32_t y, uint32_t width, harris::image555& 
         tlm::tlm_generic_payload tx;
         tx.set_command(tlm::TLM_READ_COMMAND);
         tx.set_address(uint64_t(fb_) + uint64_t(y) * width * 2);
-        tx.set_data_ptr(row_.data());
-        tx.set_data_length(unsigned(row_.size()));
-        tx.set_streaming_width(unsigned(row_.size()));
+        tx.set_data_ptr(reinterpret_cast<uint8_t*>(dst));
+        tx.set_data_length(bytes);
+        tx.set_streaming_width(bytes);
         tx.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
         bus->b_transport(tx, delay);
         if (tx.get_response_status() != tlm::TLM_OK_RESPONSE) {
@@ -106,10 +110,7 @@ bool display_controller::read_row(uint32_t y, uint32_t width, harris::image555& 
             return false;
         }
     }
-    // 16-bit little-endian words; bit 15 is not a colour bit.
-    const uint8_t* src = row_.data();
-    harris::rgb555* dst = &img.pixels[std::size_t(y) * width];
-    for (uint32_t x = 0; x < width; ++x) dst[x] = uint16_t((src[2 * x] | src[2 * x + 1] << 8) & 0x7FFF);
+    for (uint32_t x = 0; x < width; ++x) dst[x] &= 0x7FFF;  // bit 15 is not a colour bit
     if (delay > sc_core::SC_ZERO_TIME) wait(delay);
     return true;
 }

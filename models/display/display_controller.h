@@ -43,7 +43,6 @@ private:
     uint32_t ctrl_ = 0, sticky_ = 0, fb_ = 0, width_, height_, pixclk_khz_, tag_ = 0;
     bool pending_ = false, presenting_ = false, scanning_ = false;
     uint64_t scans_ = 0, presented_ = 0;
-    std::vector<uint8_t> row_;
     harris::image555 img_;
     sc_core::sc_event wake_ev_, irq_ev_;
 };

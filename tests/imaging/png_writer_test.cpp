@@ -136,3 +136,17 @@ TEST(png_writer, crc32_equals_zlib_s_at_every_length) {
                 << n << " unaligned, from " << start;
         }
 }
+
+TEST(png_writer, tiny_rgb555_frames_read_back_as_to_bgr_widens_them) {
+    temp_dir d;
+    harris::image555 one(1, 1), small(3, 2);
+    one.pixels = {0x7C00};  // red; bit 15 is not a colour bit
+    small.pixels = {0x8000 | 0x03E0, 0x001F, 0x1234, 0x7FFF, 0x0421, 0x4210};
+    int i = 0;
+    for (const harris::image555* f : {&one, &small}) {
+        const std::string file = (d.path / ("t" + std::to_string(i++) + ".png")).string();
+        imaging::write_png_fast(file, *f);
+        EXPECT_TRUE(identical(cv::imread(file, cv::IMREAD_UNCHANGED), imaging::to_bgr(*f))) << file;
+    }
+    EXPECT_EQ(cv::imread((d.path / "t1.png").string(), cv::IMREAD_UNCHANGED).at<cv::Vec3b>(0, 0), cv::Vec3b(0, 255, 0));
+}
