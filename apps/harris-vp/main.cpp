@@ -139,6 +139,10 @@ int sc_main(int argc, char** argv) {
     }
     // The window is OpenCV's highgui, which is loaded only for it (imaging/opencv_io.h).
     if (o.window) {
+        // Without one, Qt aborts the process at the first frame.
+        auto set = [](const char* v) { const char* s = std::getenv(v); return s && *s; };
+        if (!set("DISPLAY") && !set("WAYLAND_DISPLAY") && !set("QT_QPA_PLATFORM"))
+            usage_error("--window: no display to show it on (DISPLAY, WAYLAND_DISPLAY and QT_QPA_PLATFORM are unset)");
         try {
             imaging::opencv();
         } catch (const std::exception& e) {

@@ -172,8 +172,21 @@ TEST(e2e, bad_input_gives_one_line_and_status_2) {
     }
 }
 
+TEST(e2e, window_shows_through_the_opencv_module_or_says_why_not) {
+    // Qt's offscreen platform: a window with no display, through the dlopen()ed highgui.
+    const fs::path shown = scratch("window_offscreen");
+    const auto ok = run("QT_QPA_PLATFORM=offscreen " + std::string(HARRIS_VP), "--window --quiet --out " + shown.string());
+    EXPECT_EQ(ok.status, 0) << ok.err;
+    EXPECT_TRUE(fs::exists(shown / "frame0000/left.png"));
+    // No display at all: one line, status 2, before the run (Qt would abort at the first frame).
+    const auto none = run("env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM " + std::string(HARRIS_VP),
+                          "--window --out " + scratch("window_none").string());
+    EXPECT_EQ(none.status, 2) << none.err;
+    EXPECT_EQ(none.err, "harris-vp: --window: no display to show it on (DISPLAY, WAYLAND_DISPLAY and QT_QPA_PLATFORM are unset)\n");
+}
+
 TEST(e2e, window_without_the_opencv_module_is_one_line_naming_it_and_status_2) {
-    const auto r = run("HVP_OPENCV_IO=/no/libhvp_opencv_io.so " + std::string(HARRIS_VP), "--window --out " + scratch("window").string());
+    const auto r = run("QT_QPA_PLATFORM=offscreen HVP_OPENCV_IO=/no/libhvp_opencv_io.so " + std::string(HARRIS_VP), "--window --out " + scratch("window").string());
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_EQ(r.err.rfind("harris-vp: --window: OpenCV I/O module /no/libhvp_opencv_io.so cannot be loaded (", 0), 0u) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
