@@ -1,6 +1,7 @@
 #include "row_layout.h"
 
 #include <cstring>
+#include <algorithm>
 #include <initializer_list>
 
 namespace hvp::layout {
@@ -73,37 +74,100 @@ private:
 
 }  // namespace
 
+// Eight pixels of B bits are exactly B bytes, so a field is a run of such groups
+// (then a tail). A group is assembled in 64-bit words with shifts known at compile
+// time: no carried state from pixel to pixel, so the loops pipeline well.
+template <unsigned B>
+inline void pack8(const uint64_t* v, uint8_t* out) {
+    uint64_t w[(8 * B + 63) / 64 + 1] = {};
+#pragma GCC unroll 8
+    for (unsigned j = 0; j < 8; ++j) {
+        const unsigned bit = j * B, k = bit / 64, s = bit % 64;
+        w[k] |= v[j] << s;
+        if (s + B > 64) w[k + 1] |= v[j] >> (64 - s);
+    }
+    std::memcpy(out, w, B);
+}
+
+template <unsigned B>
+inline void unpack8(const uint8_t* in, uint64_t* v) {
+    uint64_t w[(8 * B + 63) / 64 + 1] = {};
+    std::memcpy(w, in, B);
+    constexpr uint64_t mask = (uint64_t{1} << B) - 1;
+#pragma GCC unroll 8
+    for (unsigned j = 0; j < 8; ++j) {
+        const unsigned bit = j * B, k = bit / 64, s = bit % 64;
+        uint64_t x = w[k] >> s;
+        if (s + B > 64) x |= w[k + 1] << (64 - s);
+        v[j] = x & mask;
+    }
+}
+
 void pack_raw(const uint16_t* px, std::size_t n, uint8_t* out) {
-    bit_writer w(out);
-    for (std::size_t i = 0; i < n; ++i) w.put(px[i] & 0x7FFF, 15);
+    const std::size_t groups = n / 8;
+    uint64_t v[8];
+    for (std::size_t g = 0; g < groups; ++g) {
+        for (unsigned j = 0; j < 8; ++j) v[j] = px[g * 8 + j] & 0x7FFF;
+        pack8<15>(v, out + g * 15);
+    }
+    bit_writer w(out + groups * 15);
+    for (std::size_t i = groups * 8; i < n; ++i) w.put(px[i] & 0x7FFF, 15);
     w.flush();
 }
 
 void unpack_raw(const uint8_t* in, std::size_t n, uint16_t* px) {
-    bit_reader r(in, packed_bytes(uint32_t(n), raw_bits));
-    for (std::size_t i = 0; i < n; ++i) px[i] = uint16_t(r.get(15));
+    const std::size_t groups = n / 8;
+    uint64_t v[8];
+    for (std::size_t g = 0; g < groups; ++g) {
+        unpack8<15>(in + g * 15, v);
+        for (unsigned j = 0; j < 8; ++j) px[g * 8 + j] = uint16_t(v[j]);
+    }
+    bit_reader r(in + groups * 15, packed_bytes(uint32_t(n), raw_bits) - groups * 15);
+    for (std::size_t i = groups * 8; i < n; ++i) px[i] = uint16_t(r.get(15));
 }
 
 bool pack_sogp(const int32_t* xx, const int32_t* yy, const int32_t* xy, std::size_t n, uint8_t* out) {
-    bit_writer w(out);
-    bool fits = true;
+    int32_t lo = 0, hi = 0;
     for (std::size_t i = 0; i < n; ++i) {
-        fits &= xx[i] >= -16384 && xx[i] <= 16383 && yy[i] >= -16384 && yy[i] <= 16383 && xy[i] >= -16384 &&
-                xy[i] <= 16383;
-        w.put((uint32_t(xx[i]) & 0x7FFF) | ((uint32_t(yy[i]) & 0x7FFF) << 15), 30);
-        w.put(uint32_t(xy[i]) & 0x7FFF, 15);
+        lo = std::min({lo, xx[i], yy[i], xy[i]});
+        hi = std::max({hi, xx[i], yy[i], xy[i]});
+    }
+    auto word = [&](std::size_t i) {
+        return uint64_t(uint32_t(xx[i]) & 0x7FFF) | (uint64_t(uint32_t(yy[i]) & 0x7FFF) << 15) |
+               (uint64_t(uint32_t(xy[i]) & 0x7FFF) << 30);
+    };
+    const std::size_t groups = n / 8;
+    uint64_t v[8];
+    for (std::size_t g = 0; g < groups; ++g) {
+        for (unsigned j = 0; j < 8; ++j) v[j] = word(g * 8 + j);
+        pack8<45>(v, out + g * 45);
+    }
+    bit_writer w(out + groups * 45);
+    for (std::size_t i = groups * 8; i < n; ++i) {
+        const uint64_t x = word(i);
+        w.put(x & 0x3FFFFFFF, 30);
+        w.put(x >> 30, 15);
     }
     w.flush();
-    return fits;
+    return lo >= -16384 && hi <= 16383;
 }
 
 void unpack_sogp(const uint8_t* in, std::size_t n, int32_t* xx, int32_t* yy, int32_t* xy) {
-    bit_reader r(in, packed_bytes(uint32_t(n), sogp_bits));
-    for (std::size_t i = 0; i < n; ++i) {
+    auto split = [&](std::size_t i, uint64_t x) {
+        xx[i] = sign_extend15(x & 0x7FFF);
+        yy[i] = sign_extend15((x >> 15) & 0x7FFF);
+        xy[i] = sign_extend15((x >> 30) & 0x7FFF);
+    };
+    const std::size_t groups = n / 8;
+    uint64_t v[8];
+    for (std::size_t g = 0; g < groups; ++g) {
+        unpack8<45>(in + g * 45, v);
+        for (unsigned j = 0; j < 8; ++j) split(g * 8 + j, v[j]);
+    }
+    bit_reader r(in + groups * 45, packed_bytes(uint32_t(n), sogp_bits) - groups * 45);
+    for (std::size_t i = groups * 8; i < n; ++i) {
         const uint64_t a = r.get(30);
-        xx[i] = sign_extend15(a & 0x7FFF);
-        yy[i] = sign_extend15(a >> 15);
-        xy[i] = sign_extend15(r.get(15));
+        split(i, a | (r.get(15) << 30));
     }
 }
 
