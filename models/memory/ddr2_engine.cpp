@@ -146,6 +146,9 @@ ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t le
             wdf_exit_[slot_end] = cas;
         }
     };
+    const int granule_shift = (pace.granule_bytes && !(pace.granule_bytes & (pace.granule_bytes - 1)))
+                                  ? __builtin_ctzll(pace.granule_bytes)
+                                  : -1;
     uint64_t cursor = std::max(arrival, free_at_);
     stats_.clocks.queue += cursor - arrival;
     const uint64_t service_start = cursor;
@@ -157,9 +160,11 @@ ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t le
         uint64_t ready = 0;
         if (pace.ready && pace.granule_bytes) {
             // The burst carries the transfer's bytes [lo, hi); it waits for the latest of them.
+            // (Granules are powers of two in practice: shift rather than divide, per burst.)
             const uint64_t lo = std::max(byte, addr) - addr, hi = std::min(byte + bb, addr + len) - addr;
-            for (uint64_t g = lo / pace.granule_bytes; g <= (hi - 1) / pace.granule_bytes && g < pace.count; ++g)
-                ready = std::max(ready, pace.ready[g]);
+            const uint64_t g0 = granule_shift >= 0 ? lo >> granule_shift : lo / pace.granule_bytes;
+            const uint64_t g1 = granule_shift >= 0 ? (hi - 1) >> granule_shift : (hi - 1) / pace.granule_bytes;
+            for (uint64_t g = g0; g <= g1 && g < pace.count; ++g) ready = std::max(ready, pace.ready[g]);
         }
         const uint64_t offered = ready;
         if (ready > cursor) {
@@ -168,7 +173,7 @@ ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t le
         }
 
         // Refresh first: the counter may have fallen due while the last burst ran.
-        const uint64_t after_refresh = refresh_until(cursor);
+        const uint64_t after_refresh = next_refresh_ > cursor ? cursor : refresh_until(cursor);
         stats_.clocks.refresh += after_refresh - cursor;
         cursor = after_refresh;
 
