@@ -161,26 +161,24 @@ void cmod_datapath::capture_thread() {
 
 void cmod_datapath::blit_thread() {
     using namespace cmod_regs;
-    std::vector<uint8_t> raw, fb;
+    std::vector<uint8_t> raw;
     std::vector<uint16_t> px;
     for (;;) {
         wait(blit_ev_);
         const auto l = layout::layout_for(width_);
         raw.resize(l.raw_bytes);
         px.resize(width_);
-        fb.resize(width_ * 2);
         sc_time t = sc_time_stamp();
         bool ok = true;
         for (uint32_t r = 0; r < height_ && ok; ++r) {
             ok = move(tlm::TLM_READ_COMMAND, uint64_t(blit_src_) + uint64_t(r) * stride_ + l.raw_offset, raw.data(),
                       l.raw_bytes, t);
             if (!ok) break;
+            // The frame buffer holds 16-bit little-endian words: on this (little-endian)
+            // host the unpacked pixels are those bytes already.
             layout::unpack_raw(raw.data(), width_, px.data());
-            for (uint32_t x = 0; x < width_; ++x) {
-                fb[2 * x] = uint8_t(px[x]);
-                fb[2 * x + 1] = uint8_t(px[x] >> 8);
-            }
-            ok = move(tlm::TLM_WRITE_COMMAND, uint64_t(blit_dst_) + uint64_t(r) * width_ * 2, fb.data(), width_ * 2, t);
+            ok = move(tlm::TLM_WRITE_COMMAND, uint64_t(blit_dst_) + uint64_t(r) * width_ * 2,
+                      reinterpret_cast<uint8_t*>(px.data()), width_ * 2, t);
         }
         wait(t - sc_time_stamp());
         status_ &= ~STATUS_BLITTING;

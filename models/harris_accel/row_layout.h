@@ -55,6 +55,8 @@ constexpr uint32_t max_width() {
 }
 
 static_assert(layout_for(640).used_bytes == 7392, "VGA row layout");
+// The fields and the frame buffer are little-endian, and the models move them as host words.
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "harris-vp models a little-endian host");
 
 // Packing of the fields (little-endian bit streams: pixel i occupies bits
 // [i*bits, (i+1)*bits) of the field, bit 0 being bit 0 of its first byte).
