@@ -222,6 +222,18 @@ void cm_stage::push_row(const sogp_row& values, std::size_t n, const cm_row_sink
     std::copy(values.xx, values.xx + n, slot[0].begin());
     std::copy(values.yy, values.yy + n, slot[1].begin());
     std::copy(values.xy, values.xy + n, slot[2].begin());
+    for (int p = 0; p < 3; ++p) rows_[rows_in_ % 5][p] = slot[p].data();
+    take_row(emit);
+}
+
+void cm_stage::push_row_in_place(const sogp_row& values, std::size_t n, const cm_row_sink& emit) {
+    check_row_length("CM stage", n, width_);
+    const int32_t* planes[3] = {values.xx, values.yy, values.xy};
+    for (int p = 0; p < 3; ++p) rows_[rows_in_ % 5][p] = planes[p];
+    take_row(emit);
+}
+
+void cm_stage::take_row(const cm_row_sink& emit) {
     ++rows_in_;
     if (rows_out_ < 2) {
         std::fill(out_.begin(), out_.end(), 0u);
@@ -239,7 +251,7 @@ void cm_stage::compute_row(const cm_row_sink& emit) {
         int32_t maxabs = 0;
         for (int plane = 0; plane < 3; ++plane) {
             const int32_t* rows[5];
-            for (int k = 0; k < 5; ++k) rows[k] = ring_[(r - 2 + k) % 5][plane].data();
+            for (int k = 0; k < 5; ++k) rows[k] = rows_[(r - 2 + k) % 5][plane];
             const width_rule rule = width_of(plane < 2 ? value_kind::window_ab : value_kind::window_c);
             window_sum(rows, c0_.data(), c1_.data(), c2_.data(), sum_[plane].data(), w, p_.window_shift,
                        rule_min(rule), rule_max(rule), plane < 2 ? bad_ab : bad_c, maxabs);
@@ -270,18 +282,29 @@ nms_stage::nms_stage(std::size_t width, const params& p) : width_(width) {
     window_ = p.nms_window;
     half_ = window_ / 2;
     ring_.assign(window_, std::vector<uint32_t>(width, 0));
+    rows_.assign(window_, nullptr);
 }
 
 void nms_stage::push_row(const uint32_t* values, std::size_t n, const corner_sink& emit) {
     check_row_length("NMS stage", n, width_);
     std::copy(values, values + n, ring_[rows_in_ % window_].begin());
+    take_row(ring_[rows_in_ % window_].data(), emit);
+}
+
+void nms_stage::push_row_in_place(const uint32_t* values, std::size_t n, const corner_sink& emit) {
+    check_row_length("NMS stage", n, width_);
+    take_row(values, emit);
+}
+
+void nms_stage::take_row(const uint32_t* values, const corner_sink& emit) {
+    rows_[rows_in_ % window_] = values;
     ++rows_in_;
     if (rows_in_ < window_) return;
     const int r = rows_in_ - 1 - half_;
     const int w = static_cast<int>(width_);
     if (w < window_) return;
     const uint32_t* rows[64];
-    for (int k = 0; k < window_; ++k) rows[k] = ring_[(r - half_ + k) % window_].data();
+    for (int k = 0; k < window_; ++k) rows[k] = rows_[(r - half_ + k) % window_];
     const uint32_t* centre = rows[half_];
     for (int x = half_; x + half_ < w; ++x) {
         const uint32_t v = centre[x];

@@ -3,6 +3,7 @@
 #include "payload.h"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <deque>
 #include <sstream>
@@ -188,8 +189,11 @@ bool harris_accel::run_shared(const job& j, phase_stats& st) {
     p.threshold = j.threshold;
 
     std::vector<uint8_t> in(sh.in_bytes);
-    std::vector<int32_t> xx(w), yy(w), xy(w);
-    std::vector<uint32_t> cm(w);
+    // Unpacked rows, one per BR slot, that the CM and NMS modules read in place.
+    std::vector<std::array<std::vector<int32_t>, 3>> slot_planes(j.phase == accel_regs::PHASE_CM ? slots : 0);
+    for (auto& pl : slot_planes)
+        for (auto& v : pl) v.assign(w, 0);
+    std::vector<std::vector<uint32_t>> slot_cm(j.phase == accel_regs::PHASE_NMS ? slots : 0, std::vector<uint32_t>(w));
     std::vector<uint64_t> filled(h, 0);
     const uint64_t row_addr0 = j.base;
     auto row_addr = [&](uint32_t r) { return row_addr0 + uint64_t(r) * j.stride; };
@@ -234,24 +238,26 @@ bool harris_accel::run_shared(const job& j, phase_stats& st) {
             break;
         }
         case accel_regs::PHASE_CM: {
-            layout::unpack_sogp(in.data(), w, xx.data(), yy.data(), xy.data());
-            const int32_t* planes[3] = {xx.data(), yy.data(), xy.data()};
+            // The module reads the row where it lies (it stays until the slot is reused).
+            auto& pl = slot_planes[i % slots];
+            layout::unpack_sogp(in.data(), w, pl[0].data(), pl[1].data(), pl[2].data());
             for (unsigned k = 0; k < 3; ++k) {  // a 15-bit field in each BR
                 uint16_t* br = br_words(k);
-                const int32_t* v = planes[k];
+                const int32_t* v = pl[k].data();
                 for (uint32_t x = 0; x < w; ++x) br[x] = uint16_t(v[x]);
             }
-            cms.push_row(harris::sogp_row{xx.data(), yy.data(), xy.data()}, w, on_cm);
+            cms.push_row_in_place(harris::sogp_row{pl[0].data(), pl[1].data(), pl[2].data()}, w, on_cm);
             break;
         }
         default: {
-            layout::unpack_cm(in.data(), w, cm.data());
+            uint32_t* cm = slot_cm[i % slots].data();
+            layout::unpack_cm(in.data(), w, cm);
             uint16_t *lo = br_words(0), *hi = br_words(1);  // the two halves of the 32-bit CM
             for (uint32_t x = 0; x < w; ++x) {
                 lo[x] = uint16_t(cm[x]);
                 hi[x] = uint16_t(cm[x] >> 16);
             }
-            nms.push_row(cm.data(), w, on_corner);
+            nms.push_row_in_place(cm, w, on_corner);
         }
         }
     };

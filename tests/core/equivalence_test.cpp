@@ -106,3 +106,47 @@ TEST(equivalence, stages_reused_for_a_second_frame_give_the_same_rows) {
 }
 
 }  // namespace
+
+namespace {
+
+// Reading rows in place (as the accelerator's modules read their BRs) gives exactly
+// what pushing copies gives.
+TEST(equivalence, in_place_rows_give_the_same_cm_rows_and_corners) {
+    const std::size_t w = 37, h = 29;
+    const auto img = random_blocks(w, h, 12, 4);
+    const auto want = harris::detect_corners(img, {}, true);
+    harris::cm_stage cm(w, {});
+    harris::nms_stage nms(w, {});
+    // Rows owned by the caller in a ring of 8 slots, overwritten as the hardware's BRs are.
+    std::vector<std::vector<int32_t>> xx(8, std::vector<int32_t>(w)), yy = xx, xy = xx;
+    std::vector<std::vector<uint32_t>> cms(8, std::vector<uint32_t>(w));
+    std::vector<harris::corner> got;
+    std::vector<uint32_t> cm_plane;
+    for (std::size_t r = 0; r < h; ++r) {
+        auto& a = xx[r % 8];
+        auto& b = yy[r % 8];
+        auto& c = xy[r % 8];
+        for (std::size_t x = 0; x < w; ++x) {
+            a[x] = want.sogp_plane[r * w + x].xx;
+            b[x] = want.sogp_plane[r * w + x].yy;
+            c[x] = want.sogp_plane[r * w + x].xy;
+        }
+        cm.push_row_in_place(harris::sogp_row{a.data(), b.data(), c.data()}, w, [&](int row, const uint32_t* v) {
+            auto& slot = cms[std::size_t(row) % 8];
+            std::copy(v, v + w, slot.begin());
+            cm_plane.insert(cm_plane.end(), v, v + w);
+            nms.push_row_in_place(slot.data(), w, [&](const harris::corner& k) { got.push_back(k); });
+        });
+    }
+    cm.end_frame([&](int row, const uint32_t* v) {
+        auto& slot = cms[std::size_t(row) % 8];
+        std::copy(v, v + w, slot.begin());
+        cm_plane.insert(cm_plane.end(), v, v + w);
+        nms.push_row_in_place(slot.data(), w, [&](const harris::corner& k) { got.push_back(k); });
+    });
+    EXPECT_EQ(cm_plane, want.cm_plane);
+    EXPECT_EQ(got, want.corners);
+    EXPECT_FALSE(got.empty());
+}
+
+}  // namespace

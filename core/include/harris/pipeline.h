@@ -77,17 +77,23 @@ class cm_stage {
 public:
     cm_stage(std::size_t width, const params& p);
     void push_row(const sogp_row& values, std::size_t n, const cm_row_sink& emit);
+    // The same without copying: the stage reads `values` where they are, as the CM
+    // module reads its feeding BRs. The caller keeps them unchanged until five more
+    // rows have been pushed or the frame has ended.
+    void push_row_in_place(const sogp_row& values, std::size_t n, const cm_row_sink& emit);
     void end_frame(const cm_row_sink& emit);
     std::size_t width() const { return width_; }
     const overflow_counts& overflow() const { return overflow_; }
 
 private:
     void compute_row(const cm_row_sink& emit);
+    void take_row(const cm_row_sink& emit);
 
     std::size_t width_;
     params p_;
     int rows_in_ = 0, rows_out_ = 0;
-    std::vector<int32_t> ring_[5][3];  // [slot][xx, yy, xy]
+    std::vector<int32_t> ring_[5][3];  // [slot][xx, yy, xy]: rows pushed by copy
+    const int32_t* rows_[5][3] = {};   // where each held row is read from
     std::vector<int32_t> c0_, c1_, c2_;
     std::vector<int32_t> sum_[3];  // A, B, C of the row
     std::vector<uint32_t> out_;
@@ -98,6 +104,9 @@ class nms_stage {
 public:
     nms_stage(std::size_t width, const params& p);
     void push_row(const uint32_t* values, std::size_t n, const corner_sink& emit);
+    // Without copying: the caller keeps `values` unchanged until `window` more rows
+    // have been pushed or the frame has ended.
+    void push_row_in_place(const uint32_t* values, std::size_t n, const corner_sink& emit);
     void end_frame();
     std::size_t width() const { return width_; }
 
@@ -105,7 +114,9 @@ private:
     std::size_t width_;
     int window_, half_;
     int rows_in_ = 0;
-    std::vector<std::vector<uint32_t>> ring_;  // window_ rows
+    void take_row(const uint32_t* values, const corner_sink& emit);
+    std::vector<std::vector<uint32_t>> ring_;  // window_ rows pushed by copy
+    std::vector<const uint32_t*> rows_;        // where each held row is read from
 };
 
 // The coordinate block RAM of one image: the first `capacity` corners are kept,
