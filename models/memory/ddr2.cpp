@@ -56,14 +56,29 @@ void ddr2_store::copy(tlm::tlm_generic_payload& tx, uint64_t addr) {
 }
 
 ddr2_engine::pacing pacing_of(const tlm::tlm_generic_payload& tx, const ddr2& mem, const sc_core::sc_time& arrival_time,
-                              uint64_t extra_clocks, uint64_t min_clock, std::vector<uint64_t>& buf) {
+                              uint64_t extra_clocks, uint64_t min_clock, pacing_buffer& buf) {
     paced_transfer* pace = nullptr;
     tx.get_extension(pace);
     if (!pace || pace->ready.empty()) return {};
-    buf.resize(pace->ready.size());
-    for (size_t k = 0; k < buf.size(); ++k)
-        buf[k] = std::max(min_clock, mem.clock_at_or_after(arrival_time + pace->ready[k]) + extra_clocks);
-    return {buf.data(), buf.size(), pace->burst_bytes};
+    // clock_at_or_after(a + r) = ceil((a + r) / tck) = a / tck + ceil((a % tck + r) / tck): the
+    // second term depends on the offsets and a % tck only, which repeat from row to row, so
+    // it is kept, and the engine adds a / tck + extra_clocks and the floor min_clock itself.
+    const uint64_t tck = mem.time_of(1).value();
+    const uint64_t a = arrival_time.value(), rem = a % tck;
+    const size_t n = pace->ready.size();
+    static_assert(sizeof(sc_core::sc_time) == sizeof(uint64_t), "sc_time is its value");
+    if (rem != buf.rem || tck != buf.tck || buf.offsets.size() != n ||
+        std::memcmp(buf.offsets.data(), pace->ready.data(), n * sizeof(sc_core::sc_time)) != 0) {
+        buf.offsets = pace->ready;
+        buf.tck = tck;
+        buf.rem = rem;
+        buf.clocks.resize(n);
+        for (size_t k = 0; k < n; ++k) buf.clocks[k] = (rem + pace->ready[k].value() + tck - 1) / tck;
+    }
+    ddr2_engine::pacing p{buf.clocks.data(), n, pace->burst_bytes};
+    p.offset = a / tck + extra_clocks;
+    p.at_least = min_clock;
+    return p;
 }
 
 void grant_ddr2_page(ddr2_store& store, uint64_t addr, const ddr2_clocks& c,

@@ -51,6 +51,14 @@ private:
     uint64_t allocated_ = 0;
 };
 
+// The engine clocks of a paced transfer (pacing_of, below), with what they were derived from
+// kept so that a transaction with the same offsets reuses them.
+struct pacing_buffer {
+    std::vector<uint64_t> clocks;            // ceil((rem + offsets[k]) / tck): the engine's ready[]
+    std::vector<sc_core::sc_time> offsets;   // paced_transfer::ready they came from
+    uint64_t tck = 0, rem = 0;               // the clock and arrival time % tck they were made for
+};
+
 struct ddr2_config {
     const ddr2_grade* grade = nullptr;            // nullptr: default_ddr2_grade() (DDR2-400)
     sc_core::sc_time clock = sc_core::SC_ZERO_TIME;  // zero: the grade's own tCK
@@ -90,16 +98,18 @@ private:
 
     const ddr2_grade* grade_;
     sc_core::sc_time clock_;
-    std::vector<uint64_t> ready_;  // pacing clocks of the transfer in progress
+    pacing_buffer ready_;  // pacing clocks of the transfer in progress
     ddr2_engine engine_;
     ddr2_store store_;
 };
 
 // The paced_transfer extension of `tx` (models/common/paced_transfer.h), if any, as engine
 // pacing: granule k ready at clock_at_or_after(arrival_time + ready[k]) + extra_clocks, no
-// earlier than min_clock. `buf` holds the clocks (kept by the caller to avoid allocating).
+// earlier than min_clock. `buf` holds the clocks relative to the arrival's (the pacing's
+// offset and at_least carry the rest); it is kept by the caller, and reused while a run of
+// transactions carries the same offsets at the same phase of the clock.
 ddr2_engine::pacing pacing_of(const tlm::tlm_generic_payload& tx, const ddr2& mem, const sc_core::sc_time& arrival_time,
-                              uint64_t extra_clocks, uint64_t min_clock, std::vector<uint64_t>& buf);
+                              uint64_t extra_clocks, uint64_t min_clock, pacing_buffer& buf);
 
 // Grants one 8 KB page of `store` holding `addr` (allocating it), read/write, with the
 // row-hit latencies of `clocks` at `clock`. Shared by the DDR2 and MIG sockets.

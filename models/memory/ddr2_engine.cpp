@@ -149,6 +149,8 @@ ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t le
     const int granule_shift = (pace.granule_bytes && !(pace.granule_bytes & (pace.granule_bytes - 1)))
                                   ? __builtin_ctzll(pace.granule_bytes)
                                   : -1;
+    // Paced runs take the loop below when each burst carries exactly one granule.
+    const bool paced_runs = paced_runs_ && pace.ready && pace.granule_bytes == bb && addr % bb == 0;
     uint64_t cursor = std::max(arrival, free_at_);
     stats_.clocks.queue += cursor - arrival;
     const uint64_t service_start = cursor;
@@ -156,6 +158,89 @@ ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t le
     for (uint64_t block = addr / bb, last = (addr + len - 1) / bb; block <= last; ++block) {
         const uint64_t byte = block * bb;
         const unsigned bank = ddr2_geometry::bank(byte), row = ddr2_geometry::row(byte);
+
+        // Paced bursts in the open row, same direction, the refresh counter not yet due: each
+        // CAS is its own ready time, its FIFO words' entry or the end of the previous slot,
+        // whichever is latest. The same arithmetic as the general path below, kept in locals;
+        // it hands back to that path at the first burst where anything else could apply.
+        if (paced_runs && banks_[bank].open && banks_[bank].row == row && !(any_cas_ && last_write_ != write)) {
+            bank_state& b = banks_[bank];
+            const uint64_t row_last = (byte / ddr2_geometry::row_bytes + 1) * ddr2_geometry::row_bytes / bb - 1;
+            const uint64_t end = std::min(last, row_last);
+            const uint64_t due = policy_.refresh && c_.trefi ? next_refresh_ : UINT64_MAX;
+            uint64_t cur = cursor, j = block - first_block, g = wdf_words_, le = wdf_last_entry_;
+            size_t slot = wdf_slot_;
+            uint64_t* const ring = wdf_exit_.data();
+            uint64_t blk = block;
+            if (posted && words_per_burst == 2 && g >= depth) {
+                // BL4, the FIFO past its first fill: the same per-word rule, unrolled. Word 0
+                // waits for the UI's word rate, its data, the word before and its slot's last
+                // exit; word 1 only for word 0 and its own slot (word 0 already covers the rest).
+                for (; blk <= end; ++blk, ++j) {
+                    const uint64_t ready = j < pace.count ? std::max(pace.at_least, pace.offset + pace.ready[j]) : 0;
+                    uint64_t c = std::max(cur, ready);
+                    if (due <= c) break;  // a refresh first: the general path
+                    const size_t s1 = slot + 1 == depth ? 0 : slot + 1;
+                    const uint64_t e0 = std::max(std::max(arrival + 2 * j, ready), std::max(le + 1, ring[slot]));
+                    le = std::max(e0 + 1, ring[s1]);
+                    c = std::max(c, le + 1);
+                    ring[slot] = c;
+                    ring[s1] = c;
+                    slot = s1 + 1 == depth ? 0 : s1 + 1;
+                    g += 2;
+                    if (j == 0) r.first_cas = c;
+                    cur = c + half;
+                }
+            } else {
+                // The general case (BL8, not posted, the FIFO's first fill): enter() and leave(), inline.
+                for (; blk <= end; ++blk, ++j) {
+                    const uint64_t ready = j < pace.count ? std::max(pace.at_least, pace.offset + pace.ready[j]) : 0;
+                    uint64_t c = std::max(cur, ready);
+                    if (due <= c) break;  // a refresh first: the general path
+                    if (posted) {
+                        size_t s = slot;
+                        for (uint64_t w = 0, i = j * words_per_burst; w < words_per_burst; ++w, ++i, ++g) {
+                            uint64_t e = std::max(arrival + i, ready);
+                            if (g > 0) e = std::max(e, le + 1);
+                            if (g >= depth) e = std::max(e, ring[s]);
+                            le = e;
+                            if (++s == depth) s = 0;
+                        }
+                        c = std::max(c, le + 1);
+                        for (uint64_t w = 0; w < words_per_burst; ++w) {
+                            ring[slot] = c;
+                            if (++slot == depth) slot = 0;
+                        }
+                    }
+                    if (j == 0) r.first_cas = c;
+                    cur = c + half;
+                }
+            }
+            const uint64_t n = blk - block;
+            if (n) {
+                stats_.clocks.pacing += cur - cursor - n * half;
+                stats_.clocks.data += n * half;
+                stats_.row_hits += n;
+                stats_.bursts += n;
+                const uint64_t cas = cur - half;
+                r.last_cas = cas;
+                last_cas_ = cas;
+                any_cas_ = true;
+                last_write_ = write;
+                use_counter_ += n;
+                b.last_use = use_counter_;
+                b.earliest_pre = std::max(b.earliest_pre, cas + (write ? c_.wr_to_pre : c_.rd_to_pre));
+                cursor = cur;
+                free_at_ = cur;
+                if (posted) {
+                    wdf_words_ = g;
+                    wdf_last_entry_ = le;
+                    wdf_slot_ = slot;
+                }
+                block = blk - 1;
+                continue;
+            }
+        }
 
         uint64_t ready = 0;
         if (pace.ready && pace.granule_bytes) {
@@ -165,6 +250,7 @@ ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t le
             const uint64_t g0 = granule_shift >= 0 ? lo >> granule_shift : lo / pace.granule_bytes;
             const uint64_t g1 = granule_shift >= 0 ? (hi - 1) >> granule_shift : (hi - 1) / pace.granule_bytes;
             for (uint64_t g = g0; g <= g1 && g < pace.count; ++g) ready = std::max(ready, pace.ready[g]);
+            if (g0 < pace.count) ready = std::max(pace.at_least, pace.offset + ready);
         }
         const uint64_t offered = ready;
         if (ready > cursor) {

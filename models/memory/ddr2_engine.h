@@ -86,12 +86,14 @@ public:
     ddr2_engine(const ddr2_clocks& clocks, ddr2_policy policy = {}, uint64_t origin = 0);
 
     // Paced transfers: granule k (bytes [k * granule_bytes, (k + 1) * granule_bytes) of the
-    // transfer's data) is offered no earlier than clock ready[k]; a burst waits for every
-    // granule it carries. Granules past the end of `ready` are ready at once.
+    // transfer's data) is offered no earlier than clock max(at_least, offset + ready[k]); a
+    // burst waits for every granule it carries. Granules past the end of `ready` are ready
+    // at once. (`offset` and `at_least` let a caller reuse one array of relative clocks.)
     struct pacing {
         const uint64_t* ready = nullptr;
         size_t count = 0;
         unsigned granule_bytes = 32;
+        uint64_t offset = 0, at_least = 0;
     };
 
     // A read or write of `len` bytes at byte `addr` whose command reaches the controller at
@@ -110,6 +112,9 @@ public:
     }
     // The MIG's write-data FIFO depth in 128-bit words for posted writes (0: none).
     void set_write_fifo(unsigned depth_words);
+    // Paced bursts in an open row computed in a tight loop (default) or through the general
+    // per-burst path; the two give the same clocks and statistics (tests compare them).
+    void set_paced_runs(bool on) { paced_runs_ = on; }
 
     const ddr2_clocks& clocks() const { return c_; }
     const ddr2_policy& policy() const { return policy_; }
@@ -154,6 +159,7 @@ private:
     uint64_t wdf_words_ = 0;          // words entered so far
     size_t wdf_slot_ = 0;             // wdf_words_ % depth: the ring slot of the next word
     uint64_t wdf_last_entry_ = 0;     // clock the last word entered
+    bool paced_runs_ = true;
 };
 
 }  // namespace hvp

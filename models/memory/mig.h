@@ -154,7 +154,7 @@ private:
     sc_core::sc_event_queue rd_valid_{"rd_valid"};
     sc_core::sc_event pushed_, space_;
     mig_stats stats_;
-    std::vector<uint64_t> ready_;  // pacing clocks of the transfer in progress
+    pacing_buffer ready_;  // pacing clocks of the transfer in progress
 };
 
 }  // namespace hvp

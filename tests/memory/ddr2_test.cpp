@@ -303,6 +303,14 @@ TEST(ddr2, with_one_open_row_allowed_the_least_recently_used_bank_is_closed) {
     });
 }
 
+namespace {
+// A transfer's result as one string, so that a mismatch shows every clock.
+std::string clocks_of(const hvp::ddr2_engine::result& r) {
+    return "first_cas " + std::to_string(r.first_cas) + " last_cas " + std::to_string(r.last_cas) + " done " +
+           std::to_string(r.done) + " accepted " + std::to_string(r.accepted);
+}
+}  // namespace
+
 TEST(ddr2_engine, row_runs_computed_in_one_step_match_burst_by_burst) {
     // A pacing array of zeros changes no timing but makes the engine walk every burst; the
     // same seeded traffic through both must give the same clocks, posted writes included
@@ -311,6 +319,7 @@ TEST(ddr2_engine, row_runs_computed_in_one_step_match_burst_by_burst) {
     hvp::ddr2_engine fast(clocks), slow(clocks);
     fast.set_write_fifo(8);
     slow.set_write_fifo(8);
+    slow.set_paced_runs(false);  // the zero pacing walks the general per-burst path
     std::mt19937 rng(7);
     const std::vector<uint64_t> zeros(1024, 0);
     hvp::ddr2_engine::pacing none, walk{zeros.data(), zeros.size(), 32};
@@ -321,10 +330,7 @@ TEST(ddr2_engine, row_runs_computed_in_one_step_match_burst_by_burst) {
         t += rng() % 3 == 0 ? rng() % 3000 : 0;
         const auto a = fast.transfer(write, addr, len, t, none, posted);
         const auto b = slow.transfer(write, addr, len, t, walk, posted);
-        ASSERT_EQ(a.first_cas, b.first_cas) << i;
-        ASSERT_EQ(a.last_cas, b.last_cas) << i;
-        ASSERT_EQ(a.done, b.done) << i;
-        ASSERT_EQ(a.accepted, b.accepted) << i;
+        ASSERT_EQ(clocks_of(a), clocks_of(b)) << i;
         if (rng() % 2) t = write && posted ? a.accepted : a.done;
     }
     EXPECT_EQ(fast.stats().clocks.total(), slow.stats().clocks.total());
@@ -333,6 +339,93 @@ TEST(ddr2_engine, row_runs_computed_in_one_step_match_burst_by_burst) {
     EXPECT_GT(fast.stats().refreshes, 10u);
     EXPECT_GT(fast.stats().row_misses, 100u);
     EXPECT_GT(fast.stats().clocks.turnaround, 0u);
+}
+
+namespace {
+// Every observable of an engine after a transfer: the statistics (all buckets), where the
+// controller is free, the refresh counter and the open rows.
+std::string engine_state(const hvp::ddr2_engine& e) {
+    std::string s = e.stats().to_json() + " free " + std::to_string(e.free_at()) + " refresh " +
+                    std::to_string(e.next_refresh());
+    for (unsigned bank = 0; bank < hvp::ddr2_geometry::banks; ++bank) {
+        unsigned row = 0;
+        s += e.row_open(bank, &row) ? " " + std::to_string(row) : " -";
+    }
+    return s;
+}
+
+// Random paced traffic through the tight loop for paced bursts and through the general
+// per-burst path: ready spacings wider and tighter than the bus (the platform's 5.7 and 8
+// clocks among them), unsorted ready times, rows crossed, refreshes met, reads and writes
+// interleaved, posted and not, a write FIFO that back-pressures, unaligned addresses and
+// granules other than the burst (which must fall back).
+void compare_paced_runs(unsigned seed, uint64_t tck_ps, unsigned fifo_words, unsigned transfers, unsigned bl = 4) {
+    const auto clocks = hvp::ddr2_clocks::derive(hvp::default_ddr2_grade(), tck_ps, bl);
+    const uint64_t bb = bl * 8;
+    hvp::ddr2_engine fast(clocks), slow(clocks);
+    fast.set_write_fifo(fifo_words);
+    slow.set_write_fifo(fifo_words);
+    slow.set_paced_runs(false);
+    std::mt19937_64 rng(seed);
+    std::vector<uint64_t> ready;
+    uint64_t t = 0;
+    for (unsigned i = 0; i < transfers; ++i) {
+        const bool write = rng() % 3 != 0, posted = rng() % 5 != 0;
+        const bool aligned = rng() % 8 != 0;
+        const uint64_t bursts = 1 + rng() % 300;
+        uint64_t len = bursts * bb - (rng() % 4 == 0 ? rng() % bb : 0);
+        uint64_t addr = (rng() % 4) * BANK1 + (rng() % 64) * ROW1 + (rng() % 128) * bb;
+        if (rng() % 3 == 0) addr = (addr & ~(ROW1 - 1)) + ROW1 - bb * (1 + rng() % 64);  // near a row's end
+        if (!aligned) addr += 1 + rng() % (bb - 1);
+        const unsigned granule = unsigned(rng() % 6 == 0 ? (rng() % 2 ? bb / 2 : bb * 2) : bb);
+        const uint64_t granules = (len + granule - 1) / granule;
+        // Spacing in 1/8 clocks: 0 (all at once), under the bus's 2 clocks, the platform's
+        // 5.7 (256 / 45) and 8, or random.
+        static const uint64_t spacings[] = {0, 4, 8, 12, 16, 46, 64, 100, 240};
+        const uint64_t eighths = rng() % 5 == 0 ? rng() % 200 : spacings[rng() % 9];
+        // Ready times before the arrival too (data that was waiting): the UI's word rate then binds.
+        const uint64_t start = rng() % 4 == 0 ? t - std::min<uint64_t>(t, rng() % 40) : t + rng() % 40;
+        ready.resize(granules - (rng() % 8 == 0 ? std::min<uint64_t>(granules, rng() % 5) : 0));
+        for (size_t k = 0; k < ready.size(); ++k) {
+            ready[k] = start + (k + 1) * eighths / 8;
+            if (rng() % 50 == 0) ready[k] = start + rng() % 400;  // out of order
+        }
+        const hvp::ddr2_engine::pacing pace{ready.data(), ready.size(), granule};
+        const auto a = fast.transfer(write, addr, len, t, pace, posted);
+        const auto b = slow.transfer(write, addr, len, t, pace, posted);
+        ASSERT_EQ(clocks_of(a), clocks_of(b)) << i;
+        ASSERT_EQ(engine_state(fast), engine_state(slow)) << i;
+        // Next arrival: back to back, while the memory still works, or after an idle gap.
+        switch (rng() % 4) {
+        case 0: t = write && posted ? a.accepted : a.done; break;
+        case 1: t = a.first_cas + rng() % 100; break;
+        case 2: t = a.done + rng() % 3000; break;
+        default: t = std::max(t, a.done - std::min<uint64_t>(a.done, rng() % 20)); break;
+        }
+    }
+    EXPECT_GT(fast.stats().refreshes, 5u);
+    EXPECT_GT(fast.stats().row_misses, 20u);
+    EXPECT_GT(fast.stats().clocks.turnaround, 0u);
+    EXPECT_GT(fast.stats().clocks.pacing, 0u);
+    EXPECT_GT(fast.stats().clocks.refresh, 0u);
+}
+}  // namespace
+
+TEST(ddr2_engine, paced_runs_match_the_per_burst_path_at_the_mig_clock) {
+    compare_paced_runs(11, 10000, 64, 4000);  // the MIG's default FIFO
+}
+
+TEST(ddr2_engine, paced_runs_match_the_per_burst_path_with_a_small_fifo) {
+    compare_paced_runs(12, 10000, 4, 4000);  // back-pressure: the FIFO binds
+}
+
+TEST(ddr2_engine, paced_runs_match_the_per_burst_path_at_5_ns) {
+    compare_paced_runs(13, 5000, 16, 4000);
+}
+
+TEST(ddr2_engine, paced_runs_match_the_per_burst_path_with_an_odd_fifo_and_bl8) {
+    compare_paced_runs(14, 10000, 5, 3000);     // a burst's two words wrap around the ring
+    compare_paced_runs(15, 10000, 64, 3000, 8); // four words a burst: the generic loop
 }
 
 TEST(ddr2, statistics_reset_and_print_as_json) {
