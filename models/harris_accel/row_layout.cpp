@@ -79,20 +79,34 @@ private:
 // time: no carried state from pixel to pixel, so the loops pipeline well.
 template <unsigned B>
 inline void pack8(const uint64_t* v, uint8_t* out) {
-    uint64_t w[(8 * B + 63) / 64 + 1] = {};
+    constexpr unsigned full = B / 8, rest = B % 8;  // whole words, and the bytes after them
+    uint64_t w[full + 1] = {};
 #pragma GCC unroll 8
     for (unsigned j = 0; j < 8; ++j) {
         const unsigned bit = j * B, k = bit / 64, s = bit % 64;
         w[k] |= v[j] << s;
         if (s + B > 64) w[k + 1] |= v[j] >> (64 - s);
     }
-    std::memcpy(out, w, B);
+    for (unsigned k = 0; k < full; ++k) std::memcpy(out + 8 * k, &w[k], 8);
+    if (rest) {
+        // The last `rest` bytes, written as the 8 bytes that end the group (the first
+        // 8 - rest of them again, with the values they already have).
+        const uint64_t tail = (w[full] << (8 * (8 - rest))) | (w[full - 1] >> (8 * rest));
+        std::memcpy(out + B - 8, &tail, 8);
+    }
 }
 
 template <unsigned B>
 inline void unpack8(const uint8_t* in, uint64_t* v) {
-    uint64_t w[(8 * B + 63) / 64 + 1] = {};
-    std::memcpy(w, in, B);
+    constexpr unsigned full = B / 8, rest = B % 8;
+    uint64_t w[full + 1];
+    for (unsigned k = 0; k < full; ++k) std::memcpy(&w[k], in + 8 * k, 8);
+    w[full] = 0;
+    if (rest) {  // the 8 bytes that end the group, shifted down to the last `rest`
+        uint64_t t;
+        std::memcpy(&t, in + B - 8, 8);
+        w[full] = t >> (8 * (8 - rest));
+    }
     constexpr uint64_t mask = (uint64_t{1} << B) - 1;
 #pragma GCC unroll 8
     for (unsigned j = 0; j < 8; ++j) {
