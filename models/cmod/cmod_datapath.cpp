@@ -4,6 +4,7 @@
 #include "payload.h"
 #include "row_layout.h"
 
+#include <cstring>
 #include <sstream>
 
 using namespace sc_core;
@@ -133,9 +134,10 @@ void cmod_datapath::capture_thread() {
         const uint8_t* src = cam.row_data(pr.br);
         px.resize(width_);
         const bool lsb_first = ctrl_ & CTRL_LSB_FIRST;
-        for (uint32_t x = 0; x < width_; ++x) {
-            const uint8_t a = src[2 * x], b = src[2 * x + 1];
-            px[x] = uint16_t(lsb_first ? (a | b << 8) : (b | a << 8)) & 0x7FFF;
+        for (uint32_t x = 0; x < width_; ++x) {  // the bytes in the order the sensor sent them
+            uint16_t v;
+            std::memcpy(&v, src + 2 * x, 2);
+            px[x] = uint16_t(lsb_first ? v : __builtin_bswap16(v)) & 0x7FFF;
         }
         const auto l = layout::layout_for(width_);
         packed.assign(l.raw_bytes, 0);

@@ -141,11 +141,11 @@ void unpack_raw(const uint8_t* in, std::size_t n, uint16_t* px) {
 }
 
 bool pack_sogp(const int32_t* xx, const int32_t* yy, const int32_t* xy, std::size_t n, uint8_t* out) {
-    int32_t lo = 0, hi = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        lo = std::min({lo, xx[i], yy[i], xy[i]});
-        hi = std::max({hi, xx[i], yy[i], xy[i]});
-    }
+    // 15 signed bits: v + 16384 in 0..32767 (a vectorisable count of the misfits).
+    uint32_t misfits = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        misfits += (uint32_t(xx[i] + 16384) > 32767u) + (uint32_t(yy[i] + 16384) > 32767u) +
+                   (uint32_t(xy[i] + 16384) > 32767u);
     auto word = [&](std::size_t i) {
         return uint64_t(uint32_t(xx[i]) & 0x7FFF) | (uint64_t(uint32_t(yy[i]) & 0x7FFF) << 15) |
                (uint64_t(uint32_t(xy[i]) & 0x7FFF) << 30);
@@ -163,7 +163,7 @@ bool pack_sogp(const int32_t* xx, const int32_t* yy, const int32_t* xy, std::siz
         w.put(x >> 30, 15);
     }
     w.flush();
-    return lo >= -16384 && hi <= 16383;
+    return misfits == 0;
 }
 
 void unpack_sogp(const uint8_t* in, std::size_t n, int32_t* xx, int32_t* yy, int32_t* xy) {
