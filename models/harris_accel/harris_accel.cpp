@@ -319,11 +319,8 @@ bool harris_accel::run_shared(const job& j, phase_stats& st) {
 
     // Initial fill: the first window of rows, back to back.
     const uint32_t first_rows = std::min<uint32_t>(sh.window, h);
-    uint64_t fill_done = 0;
-    for (uint32_t i = 0; i < first_rows; ++i) {
+    for (uint32_t i = 0; i < first_rows; ++i)
         if (!issue_read(i, 0)) return false;
-        fill_done = std::max(fill_done, filled[i]);
-    }
     uint32_t next_fed = 0;
     for (; next_fed + 1 < first_rows; ++next_fed) feed_row(next_fed);  // rows before the first full window
     uint64_t border_done = 0;

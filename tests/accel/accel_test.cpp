@@ -188,11 +188,19 @@ TEST(accel, timing_waits_for_feeding_brs_that_are_not_filled_yet) {
 }
 
 // Writes at one clock a byte: an SOGP row is 90 bytes in three bursts (32, 32, 26),
-// offered when the data buffer holds them: 10 + ceil(256k/45) = 16, 22, 26 clocks
-// into the row. Rows whose window fits start at 0 (free reads), and each row's last
-// burst leaves at 26 + 26 = 52 clocks, later than the next row's first buffer (at
-// 26 + 10 + 6 = 42): 10 clocks of stall a row. Border rows 0, 1 (written first,
-// 180 clocks of port time) delay row 2's bursts; see the sum worked in the test.
+// offered when the data buffer holds them, 10 + min(16, ceil(256 (k+1) / 45)) = 16,
+// 22, 26 clocks into the row. Reads are free, so a row may start as soon as the
+// previous row's last burst has left, less the 16 clocks (depth 10 + the 6 pixels of
+// the next first buffer) the pipeline can run ahead with one data buffer.
+//
+// Port: the top border rows 0 and 1 (unpaced, 90 each) hold it 0..180.
+//   row 2 starts 0:   bursts 180..212, 212..244, 244..270; next start 270 - 16 = 254
+//   row 3 starts 254: ready 270, 276, 280: 270..302, 302..334, 334..360; next 344
+//   row 4 starts 344: 360..392, 392..424, 424..450; next 434
+//   row 5 starts 434: 450..482, 482..514, 514..540; next 524
+//   row 6 starts 524: 540..572, 572..604, 604..630; pipeline free at 614
+// Stalls: (254 - 26) + 4 x (90 - 26) = 484. Then the bottom border rows 7 and 8 go
+// out from 630 for 180 clocks: the phase ends at 810, 196 clocks after 614.
 TEST(accel, timing_stalls_when_the_port_cannot_take_the_data_buffer) {
     bench b("b");
     b.memory.write_clocks_per_byte = 1;
@@ -201,27 +209,12 @@ TEST(accel, timing_stalls_when_the_port_cannot_take_the_data_buffer) {
         b.setup(16, 9);
         const uint64_t clocks = b.run(PHASE_SOGP);
         const auto& st = b.accel.last_stats();
-        // Port: border rows 0 and 1 occupy it 0..180. Row 2 starts at 0; its bursts
-        // go 180..212, 212..244, 244..270: done 270, so row 3 may start at 270 - 16
-        // = 254 (stall 254 - 26 = 228). Rows 3..6 each: bursts at start+16, +22, +26
-        // against the port: start+16..+48, +48..+80, +80..+106 -> done start+106,
-        // next start = done - 16 = start + 90: stall 64 each for rows 3, 4, 5.
-        // Row 6: its writes end at 254 + 4 * 90 - 90 + 106 = ... computed below.
-        uint64_t start = 0, port = 180, stall = 0, done = 0;
-        for (int r = 2; r <= 6; ++r) {
-            const uint64_t ready[3] = {start + 16, start + 22, start + 26};
-            const uint64_t len[3] = {32, 32, 26};
-            for (int k = 0; k < 3; ++k) port = std::max(port, ready[k]) + len[k];
-            done = port;
-            const uint64_t row_end = start + 26, next = std::max(row_end, done - 16);
-            stall += next - row_end;
-            start = next;
-        }
-        // Border rows 7 and 8 go out at the end, 90 clocks each.
-        const uint64_t end = std::max(start, port) + 180;
-        EXPECT_EQ(st.mem_stall, stall);
-        EXPECT_EQ(clocks, end);
-        EXPECT_EQ(st.final_writes, end - start);
+        EXPECT_EQ(st.mem_stall, 484u);
+        EXPECT_EQ(clocks, 810u);
+        EXPECT_EQ(st.final_writes, 196u);
+        EXPECT_EQ(st.pixels, 5u * 16);
+        EXPECT_EQ(st.drain, 5u * 10);
+        EXPECT_EQ(st.cycles, st.initial_fill + st.fill_wait + st.pixels + st.drain + st.mem_stall + st.final_writes);
         EXPECT_EQ(b.memory.paced_writes, 5u);
     });
 }
