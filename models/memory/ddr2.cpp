@@ -4,8 +4,11 @@
 #include "memory_access.h"
 #include "paced_transfer.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <cstring>
+#include <new>
 
 namespace hvp {
 namespace {
@@ -14,14 +17,19 @@ constexpr const char* msg_type = "hvp/ddr2";
 uint64_t clock_ps(const sc_core::sc_time& t) { return static_cast<uint64_t>(t.to_seconds() * 1e12 + 0.5); }
 }  // namespace
 
-uint8_t* ddr2_store::page_for_write(uint64_t addr) {
-    auto& p = pages_[addr / page_bytes];
-    if (!p) {
-        p.reset(new uint8_t[page_bytes]());
-        ++allocated_;
-    }
-    return p.get();
+ddr2_store::ddr2_store() : written_(ddr2_geometry::size_bytes / page_bytes, 0) {
+    // MAP_NORESERVE: 256 MB of address space, of which only the written rows become memory.
+    void* p = mmap(nullptr, ddr2_geometry::size_bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE,
+                   -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+    // Advice only: where the host has no transparent huge pages the store works in 4 KB pages.
+    madvise(p, ddr2_geometry::size_bytes, MADV_HUGEPAGE);
+#endif
+    base_ = static_cast<uint8_t*>(p);
 }
+
+ddr2_store::~ddr2_store() { munmap(base_, ddr2_geometry::size_bytes); }
 
 void ddr2_store::read(uint64_t addr, void* dst, uint64_t len) const {
     auto* out = static_cast<uint8_t*>(dst);

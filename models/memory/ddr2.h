@@ -1,8 +1,9 @@
 // The board's 256 MB DDR2 SODIMM (Micron MT4HTF3264HY) as a TLM-2.0 target.
 //
 // 4 banks x 8192 rows x 1024 columns x 64 bits behind one socket at local offset 0.
-// The backing store is allocated lazily, one 8 KB row at a time on the first write (a
-// fresh model touches no host memory; unwritten bytes read as zero), and the timing is
+// The backing store is reserved at once and filled lazily by the host, a row counting as
+// allocated on its first write (a fresh model touches no host memory; unwritten bytes read
+// as zero), and the timing is
 // ddr2_engine's: one b_transport of many bursts is one engine call.
 //
 // On the board the MIG is the memory's only user and drives its clock; mig.h uses this
@@ -29,17 +30,35 @@
 
 namespace hvp {
 
-// Sparse byte store: rows of 8 KB allocated on first write.
+// Sparse byte store over the whole 256 MB, reserved as one anonymous mapping: the host
+// supplies a page only when a row is first written, so a fresh model touches no host memory
+// and unwritten bytes read as zero. The mapping asks for transparent huge pages, because
+// a frame writes about 8 MB of rows: in 4 KB pages that is some 2,000 page faults, which
+// cost more than the frame's simulation on a virtualised host (docs/benchmarks.md). Rows
+// are tracked as written, one flag an 8 KB row, for reads and allocated_bytes().
 class ddr2_store {
 public:
     static constexpr uint64_t page_bytes = ddr2_geometry::row_bytes;
-    ddr2_store() : pages_(ddr2_geometry::size_bytes / page_bytes) {}
+    ddr2_store();
+    ~ddr2_store();
+    ddr2_store(const ddr2_store&) = delete;
+    ddr2_store& operator=(const ddr2_store&) = delete;
 
     uint64_t size() const { return ddr2_geometry::size_bytes; }
     uint64_t allocated_bytes() const { return allocated_ * page_bytes; }
     // The page holding `addr`, or nullptr when never written (reads then see zeros).
-    const uint8_t* page(uint64_t addr) const { return pages_[addr / page_bytes].get(); }
-    uint8_t* page_for_write(uint64_t addr);
+    const uint8_t* page(uint64_t addr) const {
+        const uint64_t i = addr / page_bytes;
+        return written_[i] ? base_ + i * page_bytes : nullptr;
+    }
+    uint8_t* page_for_write(uint64_t addr) {
+        const uint64_t i = addr / page_bytes;
+        if (!written_[i]) {
+            written_[i] = 1;
+            ++allocated_;
+        }
+        return base_ + i * page_bytes;
+    }
 
     // Copies between the payload and the store; the range must be valid (checked before).
     void copy(tlm::tlm_generic_payload& tx, uint64_t local_addr);
@@ -47,7 +66,8 @@ public:
     void write(uint64_t addr, const void* src, uint64_t len);
 
 private:
-    std::vector<std::unique_ptr<uint8_t[]>> pages_;
+    uint8_t* base_;
+    std::vector<uint8_t> written_;  // a flag an 8 KB row
     uint64_t allocated_ = 0;
 };
 
