@@ -8,7 +8,7 @@ target_link_libraries(harris_vp_outputs PUBLIC hvp_display hvp_firmware hvp_fram
 add_library(harris_vp_logging STATIC logging.cpp)
 target_include_directories(harris_vp_logging PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harris_vp_logging PUBLIC SystemC::systemc)
-add_executable(harris-vp main.cpp options.cpp preflight.cpp run_report.cpp system_report.cpp stop_signals.cpp board_params.cpp input_hashes.cpp timeline.cpp vcd_signals.cpp
+add_executable(harris-vp main.cpp host_memory.cpp options.cpp preflight.cpp run_report.cpp system_report.cpp stop_signals.cpp board_params.cpp input_hashes.cpp timeline.cpp vcd_signals.cpp
                          recording.cpp window_counters.cpp)
 target_link_libraries(harris-vp PRIVATE harris_vp_logging harris_vp_outputs hvp_board hvp_firmware hvp_frame_sources hvp_imaging hvp_config hvp_build_info Boost::program_options
                                         nlohmann_json::nlohmann_json PkgConfig::SQLITE3)

@@ -19,8 +19,8 @@ uint64_t clock_ps(const sc_core::sc_time& t) { return static_cast<uint64_t>(t.to
 
 ddr2_store::ddr2_store() : written_(ddr2_geometry::size_bytes / page_bytes, 0) {
     // MAP_NORESERVE: 256 MB of address space, of which only the written rows become memory.
-    void* p = mmap(nullptr, ddr2_geometry::size_bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE,
-                   -1, 0);
+    void* p = mmap(nullptr, ddr2_geometry::size_bytes, PROT_READ | PROT_WRITE,
+                   MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
     if (p == MAP_FAILED) throw std::bad_alloc();
 #ifdef MADV_HUGEPAGE
     // Advice only: where the host has no transparent huge pages the store works in 4 KB pages.
