@@ -25,4 +25,12 @@ void heap_in_huge_pages() {
 #endif
 }
 
+namespace {
+// Before the shared libraries' own initialisers: SystemC's allocates and clears 3 MB at load
+// time (its temporary heap), 768 fresh pages otherwise. The executable's .preinit_array is the
+// one hook the dynamic loader runs before them (after relocation, so the C library works).
+void preinit(int, char**, char**) { heap_in_huge_pages(); }
+__attribute__((section(".preinit_array"), used)) void (*const run_preinit)(int, char**, char**) = preinit;
+}  // namespace
+
 }  // namespace hvp::app

@@ -11,9 +11,9 @@
 
 namespace hvp::app {
 
-// Call first thing in main(), before threads exist. Makes the C library's allocator keep
-// allocations below 64 MB on one heap (no fresh mmap per large buffer, no return of freed
-// memory to the kernel below 128 MB) and advises huge pages for the first 64 MB of it.
+// Runs by itself before any library's initialiser (host_memory.cpp), before threads exist. Makes the C library's
+// allocator keep allocations below 64 MB on one heap (no fresh mmap per large buffer, no return of freed memory to the
+// kernel below 128 MB) and advises huge pages for the first 64 MB of it.
 void heap_in_huge_pages();
 
 }  // namespace hvp::app

@@ -11,7 +11,6 @@
 #include "board_params.h"
 #include "ddr2_fanout.h"
 #include "frame_outputs.h"
-#include "host_memory.h"
 #include "input_hashes.h"
 #include "logging.h"
 #include "options.h"
@@ -273,10 +272,9 @@ int sc_main(int argc, char** argv) {
 }
 
 // Our own entry point, so that the SystemC banner stays out of harris-vp's output
-// (SystemC prints it while it starts, before sc_main, unless told not to), and so that
-// the heap is set up before anything allocates much (host_memory.h).
+// (SystemC prints it while it starts, before sc_main, unless told not to). The heap is set
+// up even earlier, before the libraries load (host_memory.h).
 int main(int argc, char** argv) {
-    hvp::app::heap_in_huge_pages();
     ::setenv("SC_COPYRIGHT_MESSAGE", "DISABLE", 0);
     return sc_core::sc_elab_and_sim(argc, argv);
 }
