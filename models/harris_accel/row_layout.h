@@ -68,4 +68,17 @@ void unpack_sogp(const uint8_t* in, std::size_t n, int32_t* xx, int32_t* yy, int
 void pack_cm(const uint32_t* cm, std::size_t n, uint8_t* out);
 void unpack_cm(const uint8_t* in, std::size_t n, uint32_t* cm);
 
+// The implementations behind the functions above. They use the AVX2 one when the
+// processor has it (chosen once, at the first call), else the portable one; both
+// give the same bytes and values. Exposed so that the tests can compare the two on
+// any machine and the benchmark can time each.
+struct codec {
+    void (*pack_raw)(const uint16_t* rgb555, std::size_t n, uint8_t* out);
+    void (*unpack_raw)(const uint8_t* in, std::size_t n, uint16_t* rgb555);
+    bool (*pack_sogp)(const int32_t* xx, const int32_t* yy, const int32_t* xy, std::size_t n, uint8_t* out);
+    void (*unpack_sogp)(const uint8_t* in, std::size_t n, int32_t* xx, int32_t* yy, int32_t* xy);
+};
+const codec& portable_codec();  // plain C++, any processor
+const codec* avx2_codec();      // nullptr when this processor or this build has no AVX2
+
 }  // namespace hvp::layout
