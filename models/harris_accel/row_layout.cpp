@@ -227,7 +227,8 @@ HVP_AVX2 inline __m256i unpack15_shl1(__m256i l) {
     return _mm256_or_si256(_mm256_mullo_epi16(l, m), _mm256_mulhi_epu16(_mm256_bslli_epi128(l, 2), m));
 }
 
-// Eight 15-bit values a lane (bit 15 clear) to their 15 bytes; the 16th byte is zero.
+// Eight 15-bit values a lane to their 15 bytes (bit 15 of each word is shifted out,
+// so it need not be clear); the 16th byte is zero.
 HVP_AVX2 inline __m256i pack15(__m256i p) {
     const __m256i m = _mm256_setr_epi16(short(0x8000), 0x4000, 0x2000, 0x1000, 0x800, 0x400, 0x200, 0x100,
                                         short(0x8000), 0x4000, 0x2000, 0x1000, 0x800, 0x400, 0x200, 0x100);
@@ -261,9 +262,7 @@ HVP_AVX2 void unpack_raw_block(const uint8_t* in, uint16_t* px) {
 }
 
 HVP_AVX2 void pack_raw_block(const uint16_t* px, uint8_t* out) {
-    const __m256i p =
-        _mm256_and_si256(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(px)), _mm256_set1_epi16(0x7FFF));
-    store_lanes(out, out + 15, pack15(p));
+    store_lanes(out, out + 15, pack15(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(px))));
 }
 
 // 16 words (lane 0 the first 8) to 16 int32.
@@ -289,16 +288,17 @@ HVP_AVX2 void unpack_sogp_block(const uint8_t* in, int32_t* xx, int32_t* yy, int
     widen(z, xy);
 }
 
-// The 16 values of a plane, low 15 bits each, as words (lane 0 pixels 0..7); `fit`
-// collects v + 16384 over all values, which has a bit above 14 iff some v does not
-// fit 15 signed bits.
+// The 16 values of a plane as words (lane 0 pixels 0..7), saturated to 16 signed
+// bits: their low 15 bits are the value's when it fits 15 signed bits, and the word
+// is outside those when it does not. `fit` collects word + 16384, which has bit 15
+// set iff some value does not fit.
 HVP_AVX2 inline __m256i plane_words(const int32_t* v, __m256i& fit) {
     const __m256i lo = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v));
     const __m256i hi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + 8));
-    const __m256i bias = _mm256_set1_epi32(16384), m = _mm256_set1_epi32(0x7FFF);
-    fit = _mm256_or_si256(fit, _mm256_or_si256(_mm256_add_epi32(lo, bias), _mm256_add_epi32(hi, bias)));
-    const __m256i w = _mm256_packus_epi32(_mm256_and_si256(lo, m), _mm256_and_si256(hi, m));
-    return _mm256_permute4x64_epi64(w, 0xD8);  // packus works per lane: pixels 0-3, 8-11 | 4-7, 12-15
+    // packs works per lane (pixels 0-3, 8-11 | 4-7, 12-15): put back in order.
+    const __m256i w = _mm256_permute4x64_epi64(_mm256_packs_epi32(lo, hi), 0xD8);
+    fit = _mm256_or_si256(fit, _mm256_add_epi16(w, _mm256_set1_epi16(16384)));
+    return w;
 }
 
 HVP_AVX2 void pack_sogp_block(const int32_t* xx, const int32_t* yy, const int32_t* xy, uint8_t* out, __m256i& fit) {
@@ -383,10 +383,11 @@ HVP_AVX2 bool avx2_pack_sogp(const int32_t* xx, const int32_t* yy, const int32_t
         pack_sogp_block(xx + i, yy + i, xy + i, buf, fit);
         std::memcpy(out + b.in_place * sogp_block_bytes, buf, sogp_block_bytes);
     }
+    // A misfit was packed saturated: the row again with the portable code, which
+    // keeps the low 15 bits (a row with a misfit is an error of the design, rare).
+    if (!_mm256_testz_si256(fit, _mm256_set1_epi16(short(0x8000)))) return portable_pack_sogp(xx, yy, xy, n, out);
     const std::size_t done = b.total * sogp_block;
-    const bool tail_fits =
-        portable_pack_sogp(xx + done, yy + done, xy + done, n - done, out + b.total * sogp_block_bytes);
-    return tail_fits && _mm256_testz_si256(fit, _mm256_set1_epi32(~0x7FFF));
+    return portable_pack_sogp(xx + done, yy + done, xy + done, n - done, out + b.total * sogp_block_bytes);
 }
 #undef HVP_AVX2
 
