@@ -199,8 +199,8 @@ void unpack_cm(const uint8_t* in, std::size_t n, uint32_t* cm) { std::memcpy(cm,
 
 // The AVX2 codec. Every field is a stream of 15-bit values (SOGP: xx, yy, xy of pixel
 // 0, then of pixel 1, ...), and eight 15-bit values are 15 bytes. Seen as eight 16-bit
-// words l0..l7, those 15 bytes hold value j in bits j.. of l[j] and the top j bits of
-// l[j-1], so
+// words l[0..7], those bytes hold bits j..14 of value j at the bottom of l[j] and its
+// bits 0..j-1 at the top of l[j-1], so
 //   value j << 1 = (l[j] << (j+1)) | (l[j-1] >> (15-j))   (16 bits, bit 0 = junk)
 // and, back, with p[j] the values,
 //   l[j] = (p[j] >> j) | (p[j+1] << (15-j)).
@@ -339,7 +339,7 @@ HVP_AVX2 void avx2_unpack_raw(const uint8_t* in, std::size_t n, uint16_t* px) {
         unpack_raw_block(buf, px + b.in_place * raw_block);
     }
     const std::size_t done = b.total * raw_block;
-    portable_unpack_raw(in + b.total * raw_block_bytes, n - done, px + done);
+    if (done < n) portable_unpack_raw(in + b.total * raw_block_bytes, n - done, px + done);
 }
 
 HVP_AVX2 void avx2_pack_raw(const uint16_t* px, std::size_t n, uint8_t* out) {
@@ -351,7 +351,7 @@ HVP_AVX2 void avx2_pack_raw(const uint16_t* px, std::size_t n, uint8_t* out) {
         std::memcpy(out + b.in_place * raw_block_bytes, buf, raw_block_bytes);
     }
     const std::size_t done = b.total * raw_block;
-    portable_pack_raw(px + done, n - done, out + b.total * raw_block_bytes);
+    if (done < n) portable_pack_raw(px + done, n - done, out + b.total * raw_block_bytes);
 }
 
 HVP_AVX2 void avx2_unpack_sogp(const uint8_t* in, std::size_t n, int32_t* xx, int32_t* yy, int32_t* xy) {
@@ -367,7 +367,7 @@ HVP_AVX2 void avx2_unpack_sogp(const uint8_t* in, std::size_t n, int32_t* xx, in
         unpack_sogp_block(buf, xx + i, yy + i, xy + i);
     }
     const std::size_t done = b.total * sogp_block;
-    portable_unpack_sogp(in + b.total * sogp_block_bytes, n - done, xx + done, yy + done, xy + done);
+    if (done < n) portable_unpack_sogp(in + b.total * sogp_block_bytes, n - done, xx + done, yy + done, xy + done);
 }
 
 HVP_AVX2 bool avx2_pack_sogp(const int32_t* xx, const int32_t* yy, const int32_t* xy, std::size_t n, uint8_t* out) {
@@ -387,7 +387,7 @@ HVP_AVX2 bool avx2_pack_sogp(const int32_t* xx, const int32_t* yy, const int32_t
     // keeps the low 15 bits (a row with a misfit is an error of the design, rare).
     if (!_mm256_testz_si256(fit, _mm256_set1_epi16(short(0x8000)))) return portable_pack_sogp(xx, yy, xy, n, out);
     const std::size_t done = b.total * sogp_block;
-    return portable_pack_sogp(xx + done, yy + done, xy + done, n - done, out + b.total * sogp_block_bytes);
+    return done == n || portable_pack_sogp(xx + done, yy + done, xy + done, n - done, out + b.total * sogp_block_bytes);
 }
 #undef HVP_AVX2
 
