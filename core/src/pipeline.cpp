@@ -16,6 +16,10 @@
 #include <limits>
 #include <string>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace harris {
 namespace {
 
@@ -39,91 +43,164 @@ constexpr int32_t rule_max(width_rule w) {
     return w.is_signed ? int32_t((int64_t{1} << (w.bits - 1)) - 1) : int32_t((int64_t{1} << w.bits) - 1);
 }
 
+// The (2,6,8,6,2) and (1,2,3,2,1) weightings of five values, given their outer pair's
+// sum o, their inner pair's sum i and their middle m: w2 = o + 2i + 3m and
+// w1 = 2o + 6i + 8m = 2 (w2 + i + m). Each stays within 16 bits for 5-bit channels
+// (w1 <= 24 * 31), which the truncations tell the vectoriser.
+inline void weigh(int o, int i, int m, int16_t& w1, int16_t& w2) {
+    const int16_t two = int16_t(o + 2 * i + 3 * m);
+    w2 = two;
+    w1 = int16_t(2 * (two + i + m));
+}
+
 // Unpacks one RGB555 row into its channels and the horizontal weightings
 // (2,6,8,6,2) and (1,2,3,2,1) of each, which Hy combines across rows.
 HVP_VECTOR_CLONES
-void unpack_row(const rgb555* __restrict px, std::size_t w, int32_t* __restrict const* ch,
-                int32_t* __restrict const* h1, int32_t* __restrict const* h2) {
-    for (int c = 0; c < 3; ++c) {
-        int32_t* __restrict p = ch[c];
-        const int shift = 10 - 5 * c;
-        for (std::size_t x = 0; x < w; ++x) p[x] = (px[x] >> shift) & 31;
+void unpack_row(const rgb555* __restrict px, std::size_t w, int16_t* const* ch, int16_t* const* h1,
+                int16_t* const* h2) {
+    int16_t* __restrict r = ch[0];
+    int16_t* __restrict g = ch[1];
+    int16_t* __restrict b = ch[2];
+    for (std::size_t x = 0; x < w; ++x) {
+        const int p = px[x];
+        r[x] = int16_t((p >> 10) & 31);
+        g[x] = int16_t((p >> 5) & 31);
+        b[x] = int16_t(p & 31);
     }
     if (w < 5) return;
     for (int c = 0; c < 3; ++c) {
-        const int32_t* __restrict p = ch[c];
-        int32_t* __restrict a = h1[c];
-        int32_t* __restrict b = h2[c];
-        for (std::size_t x = 2; x + 2 < w; ++x) {
-            a[x] = 2 * (p[x - 2] + p[x + 2]) + 6 * (p[x - 1] + p[x + 1]) + 8 * p[x];
-            b[x] = (p[x - 2] + p[x + 2]) + 2 * (p[x - 1] + p[x + 1]) + 3 * p[x];
-        }
+        const int16_t* __restrict p = ch[c];
+        int16_t* __restrict a = h1[c];
+        int16_t* __restrict d = h2[c];
+        for (std::size_t x = 2; x + 2 < w; ++x) weigh(p[x - 2] + p[x + 2], p[x - 1] + p[x + 1], p[x], a[x], d[x]);
     }
 }
 
-// One channel's gradients at the centre row, added into the three products (the
-// first channel stores them: `first`, so the products need no clearing per row; the
-// two border columns each side are never written and stay zero).
-// Returns how many gradients do not fit the hardware's 7 signed bits.
+// The same weightings down the column of five rows: V1 and V2, which Gx combines along the row.
 HVP_VECTOR_CLONES
-uint32_t add_gradient_products(const int32_t* const* rows, const int32_t* __restrict h1u, const int32_t* __restrict h1d,
-                               const int32_t* __restrict h2u, const int32_t* __restrict h2d, int32_t* __restrict v1,
-                               int32_t* __restrict v2, std::size_t w, int gs, int32_t* __restrict xx,
-                               int32_t* __restrict yy, int32_t* __restrict xy, bool first) {
-    const int32_t* __restrict a = rows[0], * __restrict b = rows[1], * __restrict m = rows[2], * __restrict d = rows[3], * __restrict e = rows[4];
-    for (std::size_t x = 0; x < w; ++x) {
-        v1[x] = 2 * (a[x] + e[x]) + 6 * (b[x] + d[x]) + 8 * m[x];
-        v2[x] = (a[x] + e[x]) + 2 * (b[x] + d[x]) + 3 * m[x];
-    }
-    constexpr int32_t lo = rule_min(width_of(value_kind::gradient)), hi = rule_max(width_of(value_kind::gradient));
-    uint32_t bad = 0;
-    // Two copies of the loop, each vectorised (a select inside one loop is not).
-    if (first) {
-        for (std::size_t x = 2; x + 2 < w; ++x) {
-            const int32_t gx = (v1[x + 1] - v1[x - 1] + v2[x + 2] - v2[x - 2]) >> gs;
-            const int32_t gy = (h1d[x] - h1u[x] + h2d[x] - h2u[x]) >> gs;
-            bad += (gx < lo) + (gx > hi) + (gy < lo) + (gy > hi);
-            xx[x] = gx * gx;
-            yy[x] = gy * gy;
-            xy[x] = gx * gy;
-        }
-        return bad;
-    }
-    for (std::size_t x = 2; x + 2 < w; ++x) {
-        const int32_t gx = (v1[x + 1] - v1[x - 1] + v2[x + 2] - v2[x - 2]) >> gs;
-        const int32_t gy = (h1d[x] - h1u[x] + h2d[x] - h2u[x]) >> gs;
-        bad += (gx < lo) + (gx > hi) + (gy < lo) + (gy > hi);
-        xx[x] += gx * gx;
-        yy[x] += gy * gy;
-        xy[x] += gx * gy;
-    }
-    return bad;
+void vertical_weightings(const int16_t* const* rows, std::size_t w, int16_t* __restrict v1, int16_t* __restrict v2) {
+    const int16_t* __restrict a = rows[0], * __restrict b = rows[1], * __restrict m = rows[2], * __restrict d = rows[3], * __restrict e = rows[4];
+    for (std::size_t x = 0; x < w; ++x) weigh(a[x] + e[x], b[x] + d[x], m[x], v1[x], v2[x]);
 }
 
-// The W window over five rows of one SOGP plane, shifted: A, B or C of a row.
-// Also returns the largest magnitude seen, which decides the CM arithmetic's width.
+// The largest magnitude of a gradient before its shift: 5-bit channels times the 33
+// positive (or negative) taps of Hx or Hy.
+constexpr int64_t raw_gradient_max = 31 * 33;
+
+// Whether, at this gradient shift, every gradient fits its 7 signed bits and every SOGP
+// its 15 whatever the frame (true from a shift of 4 on: G in -64..63, |SOGP| <= 3 * 64^2).
+// Then nothing needs counting, and the products and their sums fit 16 bits.
+constexpr bool sogp_always_fits(int gs) {
+    const int64_t lo = -((raw_gradient_max + (int64_t{1} << gs) - 1) >> gs), hi = raw_gradient_max >> gs;
+    const int64_t most = 3 * lo * lo;
+    return fits(lo, width_of(value_kind::gradient)) && fits(hi, width_of(value_kind::gradient)) &&
+           fits(most, width_of(value_kind::sogp)) && fits(-most, width_of(value_kind::sogp));
+}
+static_assert(sogp_always_fits(4) && sogp_always_fits(5) && !sogp_always_fits(3), "the bound the fast path relies on");
+
+// The rows one channel's gradients at the centre row come from: V1, V2 of the centre
+// row, and H1, H2 of the rows one and two above (u) and below (d).
+struct gradient_inputs {
+    const int16_t *v1, *v2, *h1u, *h1d, *h2u, *h2d;
+};
+
+// Gx, Gy of channel `c` at column x, before the shift: each a sum of four 16-bit values
+// within +-raw_gradient_max.
+#define HVP_GX(c) int16_t(int16_t(g[c].v1[x + 1] - g[c].v1[x - 1]) + int16_t(g[c].v2[x + 2] - g[c].v2[x - 2]))
+#define HVP_GY(c) int16_t(int16_t(g[c].h1d[x] - g[c].h1u[x]) + int16_t(g[c].h2d[x] - g[c].h2u[x]))
+
+// The three products summed over the channels when sogp_always_fits: 16 lanes wide,
+// nothing to count. The two border columns each side are never written and stay zero.
+HVP_VECTOR_CLONES
+void gradient_products_narrow(const gradient_inputs* g, std::size_t w, int shift, int32_t* __restrict xx,
+                              int32_t* __restrict yy, int32_t* __restrict xy) {
+    const int gs = shift & 15;  // a shift the vectoriser sees is below 16 stays in 16-bit lanes
+    for (std::size_t x = 2; x + 2 < w; ++x) {
+        const int16_t x0 = int16_t(HVP_GX(0) >> gs), y0 = int16_t(HVP_GY(0) >> gs);
+        const int16_t x1 = int16_t(HVP_GX(1) >> gs), y1 = int16_t(HVP_GY(1) >> gs);
+        const int16_t x2 = int16_t(HVP_GX(2) >> gs), y2 = int16_t(HVP_GY(2) >> gs);
+        xx[x] = int16_t(int16_t(x0 * x0) + int16_t(x1 * x1) + int16_t(x2 * x2));
+        yy[x] = int16_t(int16_t(y0 * y0) + int16_t(y1 * y1) + int16_t(y2 * y2));
+        xy[x] = int16_t(int16_t(x0 * y0) + int16_t(x1 * y1) + int16_t(x2 * y2));
+    }
+}
+
+// The same for any other shift, in 32 bits, counting the gradients that do not fit 7
+// signed bits (`gradient_bad`) and the SOGPs that do not fit 15 (`sogp_bad`).
+void gradient_products_wide(const gradient_inputs* g, std::size_t w, int gs, int32_t* xx, int32_t* yy, int32_t* xy,
+                            uint64_t& gradient_bad, uint64_t& sogp_bad) {
+    const width_rule gw = width_of(value_kind::gradient), sw = width_of(value_kind::sogp);
+    for (std::size_t x = 2; x + 2 < w; ++x) {
+        int32_t sxx = 0, syy = 0, sxy = 0;
+        for (int c = 0; c < 3; ++c) {
+            const int32_t gx = HVP_GX(c) >> gs, gy = HVP_GY(c) >> gs;
+            gradient_bad += !fits(gx, gw) + !fits(gy, gw);
+            sxx += gx * gx;
+            syy += gy * gy;
+            sxy += gx * gy;
+        }
+        sogp_bad += !fits(sxx, sw) + !fits(syy, sw) + !fits(sxy, sw);
+        xx[x] = sxx;
+        yy[x] = syy;
+        xy[x] = sxy;
+    }
+}
+#undef HVP_GX
+#undef HVP_GY
+
+// The W window over five rows of one SOGP plane, shifted: A, B or C of a row. W's
+// columns are (3,8,12,8,3) = (1,2,3,2,1) + (2,6,8,6,2) + the middle, so the three column
+// weightings cost one more addition than the two of the gradients.
+// Also returns the smallest and largest value, which decide the overflow counts and the
+// CM arithmetic's width (a min and a max per lane are cheaper than counting each value).
 HVP_VECTOR_CLONES
 void window_sum(const int32_t* const* rows, int32_t* __restrict c0, int32_t* __restrict c1, int32_t* __restrict c2,
-                int32_t* __restrict out, std::size_t w, int ws, int32_t lo, int32_t hi, uint32_t& bad,
-                int32_t& maxabs) {
+                int32_t* __restrict out, std::size_t w, int ws, int32_t& lo, int32_t& hi) {
     const int32_t* __restrict a = rows[0], * __restrict b = rows[1], * __restrict m = rows[2], * __restrict d = rows[3], * __restrict e = rows[4];
     for (std::size_t x = 0; x < w; ++x) {
-        const int32_t o = a[x] + e[x], i = b[x] + d[x];
-        c0[x] = 3 * o + 8 * i + 12 * m[x];
-        c1[x] = 2 * o + 6 * i + 8 * m[x];
-        c2[x] = o + 2 * i + 3 * m[x];
+        const int32_t o = a[x] + e[x], i = b[x] + d[x], t = i + m[x];
+        const int32_t two = o + 2 * t + m[x];  // o + 2i + 3m
+        const int32_t one = 2 * (two + t);     // 2o + 6i + 8m
+        c2[x] = two;
+        c1[x] = one;
+        c0[x] = one + two + m[x];  // 3o + 8i + 12m
     }
-    uint32_t n = 0;
-    int32_t big = 0;
+    int32_t small = 0, big = 0;
     for (std::size_t x = 2; x + 2 < w; ++x) {
         const int32_t v = (c0[x] + c1[x - 1] + c1[x + 1] + c2[x - 2] + c2[x + 2]) >> ws;
         out[x] = v;
-        n += (v < lo) + (v > hi);
-        const int32_t mag = v < 0 ? -v : v;
-        big = mag > big ? mag : big;
+        small = std::min(small, v);
+        big = std::max(big, v);
     }
-    bad += n;
-    maxabs = std::max(maxabs, big);
+    lo = small;
+    hi = big;
+}
+
+// How many of a row's values lie outside [lo, hi]: only run when its minimum or maximum does.
+uint32_t count_outside(const int32_t* v, std::size_t w, int32_t lo, int32_t hi) {
+    uint32_t n = 0;
+    for (std::size_t x = 2; x + 2 < w; ++x) n += (v[x] < lo) + (v[x] > hi);
+    return n;
+}
+
+// The columns in [from, to) of a CM row whose value is not 0, in order, into `out`;
+// returns how many. Most CMs are 0 (below the threshold), so eight are tested at a time.
+std::size_t nonzero_columns(const uint32_t* v, int from, int to, int32_t* out) {
+    std::size_t n = 0;
+    int x = from;
+#if defined(__SSE2__)
+    const __m128i zero = _mm_setzero_si128();
+    for (; x + 8 <= to; x += 8) {
+        const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + x));
+        const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + x + 4));
+        const unsigned zero_lanes = unsigned(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(a, zero)))) |
+                                    unsigned(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(b, zero)))) << 4;
+        for (unsigned live = ~zero_lanes & 0xffu; live; live &= live - 1) out[n++] = x + __builtin_ctz(live);
+    }
+#endif
+    for (; x < to; ++x)
+        if (v[x]) out[n++] = x;
+    return n;
 }
 
 // CM when |A|, |B|, |C| < 2^14, as always with the paper's settings: every term
@@ -166,15 +243,19 @@ sogp_stage::sogp_stage(std::size_t width, const params& p) : width_(width), p_(p
             slot.h1[c].assign(width, 0);
             slot.h2[c].assign(width, 0);
         }
-    for (auto* v : {&v1_, &v2_, &xx_, &yy_, &xy_, &zero_}) v->assign(width, 0);
+    for (int c = 0; c < 3; ++c) {
+        v1_[c].assign(width, 0);
+        v2_[c].assign(width, 0);
+    }
+    for (auto* v : {&xx_, &yy_, &xy_, &zero_}) v->assign(width, 0);
 }
 
 void sogp_stage::push_row(const rgb555* pixels, std::size_t n, const sogp_row_sink& emit) {
     check_row_length("SOGP stage", n, width_);
     row_slot& slot = ring_[rows_in_ % 5];
-    int32_t* ch[3] = {slot.ch[0].data(), slot.ch[1].data(), slot.ch[2].data()};
-    int32_t* h1[3] = {slot.h1[0].data(), slot.h1[1].data(), slot.h1[2].data()};
-    int32_t* h2[3] = {slot.h2[0].data(), slot.h2[1].data(), slot.h2[2].data()};
+    int16_t* ch[3] = {slot.ch[0].data(), slot.ch[1].data(), slot.ch[2].data()};
+    int16_t* h1[3] = {slot.h1[0].data(), slot.h1[1].data(), slot.h1[2].data()};
+    int16_t* h2[3] = {slot.h2[0].data(), slot.h2[1].data(), slot.h2[2].data()};
     unpack_row(pixels, width_, ch, h1, h2);
     ++rows_in_;
     const sogp_row zeros{zero_.data(), zero_.data(), zero_.data()};
@@ -188,21 +269,20 @@ void sogp_stage::compute_row(const sogp_row_sink& emit) {
     if (w >= 5) {
         const row_slot* s[5];
         for (int k = 0; k < 5; ++k) s[k] = &ring_[(r - 2 + k) % 5];
-        uint64_t bad = 0;
+        gradient_inputs g[3];
         for (int c = 0; c < 3; ++c) {
-            const int32_t* rows[5];
+            const int16_t* rows[5];
             for (int k = 0; k < 5; ++k) rows[k] = s[k]->ch[c].data();
-            bad += add_gradient_products(rows, s[1]->h1[c].data(), s[3]->h1[c].data(), s[0]->h2[c].data(),
-                                         s[4]->h2[c].data(), v1_.data(), v2_.data(), w, p_.gradient_shift, xx_.data(),
-                                         yy_.data(), xy_.data(), c == 0);
+            vertical_weightings(rows, w, v1_[c].data(), v2_[c].data());
+            g[c] = {v1_[c].data(),      v2_[c].data(),      s[1]->h1[c].data(),
+                    s[3]->h1[c].data(), s[0]->h2[c].data(), s[4]->h2[c].data()};
         }
-        overflow_[value_kind::gradient] += bad;
-        const width_rule sw = width_of(value_kind::sogp);
-        const int32_t lo = rule_min(sw), hi = rule_max(sw);
-        uint32_t sbad = 0;  // xx and yy are sums of squares: only their top can overflow
-        const int32_t *xx = xx_.data(), *yy = yy_.data(), *xy = xy_.data();
-        for (std::size_t x = 2; x + 2 < w; ++x) sbad += (xx[x] > hi) + (yy[x] > hi) + (xy[x] < lo) + (xy[x] > hi);
-        overflow_[value_kind::sogp] += sbad;
+        if (sogp_always_fits(p_.gradient_shift)) {
+            gradient_products_narrow(g, w, p_.gradient_shift, xx_.data(), yy_.data(), xy_.data());
+        } else {
+            gradient_products_wide(g, w, p_.gradient_shift, xx_.data(), yy_.data(), xy_.data(),
+                                   overflow_[value_kind::gradient], overflow_[value_kind::sogp]);
+        }
     }
     emit(rows_out_++, sogp_row{xx_.data(), yy_.data(), xy_.data()});
 }
@@ -258,17 +338,19 @@ void cm_stage::compute_row(const cm_row_sink& emit) {
     // out_'s two border columns each side are never written (zero); cm_narrow writes
     // every other column, cm_wide only the corners' candidates.
     if (w >= 5) {
-        uint32_t bad_ab = 0, bad_c = 0;
         int32_t maxabs = 0;
         for (int plane = 0; plane < 3; ++plane) {
             const int32_t* rows[5];
             for (int k = 0; k < 5; ++k) rows[k] = rows_[(r - 2 + k) % 5][plane];
-            const width_rule rule = width_of(plane < 2 ? value_kind::window_ab : value_kind::window_c);
-            window_sum(rows, c0_.data(), c1_.data(), c2_.data(), sum_[plane].data(), w, p_.window_shift, rule_min(rule),
-                       rule_max(rule), plane < 2 ? bad_ab : bad_c, maxabs);
+            const value_kind kind = plane < 2 ? value_kind::window_ab : value_kind::window_c;
+            const int32_t lo = rule_min(width_of(kind)), hi = rule_max(width_of(kind));
+            int32_t small = 0, big = 0;
+            window_sum(rows, c0_.data(), c1_.data(), c2_.data(), sum_[plane].data(), w, p_.window_shift, small, big);
+            if (small < lo || big > hi) overflow_[kind] += count_outside(sum_[plane].data(), w, lo, hi);
+            maxabs =
+                std::max({maxabs, big,
+                          small == std::numeric_limits<int32_t>::min() ? std::numeric_limits<int32_t>::max() : -small});
         }
-        overflow_[value_kind::window_ab] += bad_ab;
-        overflow_[value_kind::window_c] += bad_c;
         const int32_t *A = sum_[0].data(), *B = sum_[1].data(), *C = sum_[2].data();
         if (maxabs < (1 << 14)) {
             const int32_t thr = int32_t(std::min<int64_t>(p_.threshold, std::numeric_limits<int32_t>::max()));
@@ -295,6 +377,7 @@ nms_stage::nms_stage(std::size_t width, const params& p) : width_(width) {
     half_ = window_ / 2;
     ring_.assign(window_, std::vector<uint32_t>(width, 0));
     rows_.assign(window_, nullptr);
+    columns_.assign(width, 0);
 }
 
 void nms_stage::push_row(const uint32_t* values, std::size_t n, const corner_sink& emit) {
@@ -318,24 +401,38 @@ void nms_stage::take_row(const uint32_t* values, const corner_sink& emit) {
     const uint32_t* rows[64];
     for (int k = 0; k < window_; ++k) rows[k] = rows_[(r - half_ + k) % window_];
     const uint32_t* centre = rows[half_];
-    for (int x = half_; x + half_ < w; ++x) {
+    const std::size_t n = nonzero_columns(centre, half_, w - half_, columns_.data());
+    for (std::size_t i = 0; i < n; ++i) {
+        const int x = columns_[i];
         const uint32_t v = centre[x];
-        if (v == 0) continue;
-        bool is_max = true;
         // Raster order: rows above and the left part of the centre row come before
-        // the centre and must be strictly smaller; the rest may be equal.
-        for (int k = 0; k < window_ && is_max; ++k) {
-            const uint32_t* row = rows[k] + x - half_;
-            for (int j = 0; j < window_; ++j) {
-                const bool before = k < half_ || (k == half_ && j < half_);
-                if (before ? !(v > row[j]) : !(v >= row[j])) {
-                    is_max = false;
-                    break;
-                }
-            }
-        }
-        if (is_max) emit(corner{r, x, v});
+        // the centre and must be strictly smaller; the rest may be equal. The eight
+        // neighbours first: they reject most candidates, which lie on a CM's slopes.
+        const uint32_t *up = rows[half_ - 1] + x, *down = rows[half_ + 1] + x;
+        if (!(v > up[-1] && v > up[0] && v > up[1] && v > centre[x - 1] && v >= centre[x + 1] && v >= down[-1] &&
+              v >= down[0] && v >= down[1]))
+            continue;
+        if (is_window_max(rows, x, v)) emit(corner{r, x, v});
     }
+}
+
+bool nms_stage::is_window_max(const uint32_t* const* rows, int x, uint32_t v) const {
+    for (int k = 0; k < window_; ++k) {
+        const uint32_t* row = rows[k] + x - half_;
+        if (k < half_) {
+            for (int j = 0; j < window_; ++j)
+                if (row[j] >= v) return false;
+        } else if (k == half_) {
+            for (int j = 0; j < half_; ++j)
+                if (row[j] >= v) return false;
+            for (int j = half_ + 1; j < window_; ++j)
+                if (row[j] > v) return false;
+        } else {
+            for (int j = 0; j < window_; ++j)
+                if (row[j] > v) return false;
+        }
+    }
+    return true;
 }
 
 void nms_stage::end_frame() { rows_in_ = 0; }

@@ -65,12 +65,14 @@ private:
     params p_;
     int rows_in_ = 0, rows_out_ = 0;
     // Per ring slot and channel: the raw channel, and the two horizontal weightings
-    // (2,6,8,6,2) and (1,2,3,2,1) that the vertical gradient Hy combines.
+    // (2,6,8,6,2) and (1,2,3,2,1) that the vertical gradient Hy combines. Each fits
+    // 16 bits (at most 24 * 31), so the loops run 16 lanes wide.
     struct row_slot {
-        std::vector<int32_t> ch[3], h1[3], h2[3];
+        std::vector<int16_t> ch[3], h1[3], h2[3];
     };
     row_slot ring_[5];
-    std::vector<int32_t> v1_, v2_, xx_, yy_, xy_;
+    std::vector<int16_t> v1_[3], v2_[3];  // the vertical weightings of the centre row, per channel
+    std::vector<int32_t> xx_, yy_, xy_;
     std::vector<int32_t> zero_;
     overflow_counts overflow_;
 };
@@ -117,8 +119,10 @@ private:
     int window_, half_;
     int rows_in_ = 0;
     void take_row(const uint32_t* values, const corner_sink& emit);
+    bool is_window_max(const uint32_t* const* rows, int x, uint32_t v) const;
     std::vector<std::vector<uint32_t>> ring_;  // window_ rows pushed by copy
     std::vector<const uint32_t*> rows_;        // where each held row is read from
+    std::vector<int32_t> columns_;             // the centre row's non-zero columns
 };
 
 // The coordinate block RAM of one image: the first `capacity` corners are kept,
