@@ -67,12 +67,13 @@ void unpack_row(const rgb555* __restrict px, std::size_t w, int16_t* const* ch, 
         g[x] = int16_t((p >> 5) & 31);
         b[x] = int16_t(p & 31);
     }
-    if (w < 5) return;
+    // Over the whole row (its padding read as 0): the two columns each side, which no
+    // gradient reads, cost less than a loop's scalar ends.
     for (int c = 0; c < 3; ++c) {
         const int16_t* __restrict p = ch[c];
         int16_t* __restrict a = h1[c];
         int16_t* __restrict d = h2[c];
-        for (std::size_t x = 2; x + 2 < w; ++x) weigh(p[x - 2] + p[x + 2], p[x - 1] + p[x + 1], p[x], a[x], d[x]);
+        for (std::size_t x = 0; x < w; ++x) weigh(p[x - 2] + p[x + 2], p[x - 1] + p[x + 1], p[x], a[x], d[x]);
     }
 }
 
@@ -110,12 +111,13 @@ struct gradient_inputs {
 #define HVP_GY(c) int16_t(int16_t(g[c].h1d[x] - g[c].h1u[x]) + int16_t(g[c].h2d[x] - g[c].h2u[x]))
 
 // The three products summed over the channels when sogp_always_fits: 16 lanes wide,
-// nothing to count. The two border columns each side are never written and stay zero.
+// nothing to count. Computed over the whole row (the inputs' padding read) and the two
+// border columns each side then set to zero, which costs less than a loop's scalar ends.
 HVP_VECTOR_CLONES
 void gradient_products_narrow(const gradient_inputs* g, std::size_t w, int shift, int32_t* __restrict xx,
                               int32_t* __restrict yy, int32_t* __restrict xy) {
     const int gs = shift & 15;  // a shift the vectoriser sees is below 16 stays in 16-bit lanes
-    for (std::size_t x = 2; x + 2 < w; ++x) {
+    for (std::size_t x = 0; x < w; ++x) {
         const int16_t x0 = int16_t(HVP_GX(0) >> gs), y0 = int16_t(HVP_GY(0) >> gs);
         const int16_t x1 = int16_t(HVP_GX(1) >> gs), y1 = int16_t(HVP_GY(1) >> gs);
         const int16_t x2 = int16_t(HVP_GX(2) >> gs), y2 = int16_t(HVP_GY(2) >> gs);
@@ -123,6 +125,7 @@ void gradient_products_narrow(const gradient_inputs* g, std::size_t w, int shift
         yy[x] = int16_t(int16_t(y0 * y0) + int16_t(y1 * y1) + int16_t(y2 * y2));
         xy[x] = int16_t(int16_t(x0 * y0) + int16_t(x1 * y1) + int16_t(x2 * y2));
     }
+    for (std::size_t x : {std::size_t{0}, std::size_t{1}, w - 2, w - 1}) xx[x] = yy[x] = xy[x] = 0;
 }
 
 // The same for any other shift, in 32 bits, counting the gradients that do not fit 7
@@ -239,13 +242,13 @@ sogp_stage::sogp_stage(std::size_t width, const params& p) : width_(width), p_(p
     p_.validate();
     for (auto& slot : ring_)
         for (int c = 0; c < 3; ++c) {
-            slot.ch[c].assign(width, 0);
-            slot.h1[c].assign(width, 0);
-            slot.h2[c].assign(width, 0);
+            slot.ch[c].assign(width + 2 * pad, 0);
+            slot.h1[c].assign(width + 2 * pad, 0);
+            slot.h2[c].assign(width + 2 * pad, 0);
         }
     for (int c = 0; c < 3; ++c) {
-        v1_[c].assign(width, 0);
-        v2_[c].assign(width, 0);
+        v1_[c].assign(width + 2 * pad, 0);
+        v2_[c].assign(width + 2 * pad, 0);
     }
     for (auto* v : {&xx_, &yy_, &xy_, &zero_}) v->assign(width, 0);
 }
@@ -253,9 +256,9 @@ sogp_stage::sogp_stage(std::size_t width, const params& p) : width_(width), p_(p
 void sogp_stage::push_row(const rgb555* pixels, std::size_t n, const sogp_row_sink& emit) {
     check_row_length("SOGP stage", n, width_);
     row_slot& slot = ring_[rows_in_ % 5];
-    int16_t* ch[3] = {slot.ch[0].data(), slot.ch[1].data(), slot.ch[2].data()};
-    int16_t* h1[3] = {slot.h1[0].data(), slot.h1[1].data(), slot.h1[2].data()};
-    int16_t* h2[3] = {slot.h2[0].data(), slot.h2[1].data(), slot.h2[2].data()};
+    int16_t* ch[3] = {slot.ch[0].data() + pad, slot.ch[1].data() + pad, slot.ch[2].data() + pad};
+    int16_t* h1[3] = {slot.h1[0].data() + pad, slot.h1[1].data() + pad, slot.h1[2].data() + pad};
+    int16_t* h2[3] = {slot.h2[0].data() + pad, slot.h2[1].data() + pad, slot.h2[2].data() + pad};
     unpack_row(pixels, width_, ch, h1, h2);
     ++rows_in_;
     const sogp_row zeros{zero_.data(), zero_.data(), zero_.data()};
@@ -272,10 +275,10 @@ void sogp_stage::compute_row(const sogp_row_sink& emit) {
         gradient_inputs g[3];
         for (int c = 0; c < 3; ++c) {
             const int16_t* rows[5];
-            for (int k = 0; k < 5; ++k) rows[k] = s[k]->ch[c].data();
-            vertical_weightings(rows, w, v1_[c].data(), v2_[c].data());
-            g[c] = {v1_[c].data(),      v2_[c].data(),      s[1]->h1[c].data(),
-                    s[3]->h1[c].data(), s[0]->h2[c].data(), s[4]->h2[c].data()};
+            for (int k = 0; k < 5; ++k) rows[k] = s[k]->ch[c].data() + pad;
+            vertical_weightings(rows, w, v1_[c].data() + pad, v2_[c].data() + pad);
+            g[c] = {v1_[c].data() + pad,      v2_[c].data() + pad,      s[1]->h1[c].data() + pad,
+                    s[3]->h1[c].data() + pad, s[0]->h2[c].data() + pad, s[4]->h2[c].data() + pad};
         }
         if (sogp_always_fits(p_.gradient_shift)) {
             gradient_products_narrow(g, w, p_.gradient_shift, xx_.data(), yy_.data(), xy_.data());

@@ -66,7 +66,10 @@ private:
     int rows_in_ = 0, rows_out_ = 0;
     // Per ring slot and channel: the raw channel, and the two horizontal weightings
     // (2,6,8,6,2) and (1,2,3,2,1) that the vertical gradient Hy combines. Each fits
-    // 16 bits (at most 24 * 31), so the loops run 16 lanes wide.
+    // 16 bits (at most 24 * 31), so the loops run 16 lanes wide. Each row has `pad`
+    // zeros before and after it, so that loops over whole rows (no scalar ends) may
+    // read two columns past either end.
+    static constexpr std::size_t pad = 8;
     struct row_slot {
         std::vector<int16_t> ch[3], h1[3], h2[3];
     };
