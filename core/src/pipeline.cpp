@@ -151,14 +151,12 @@ void gradient_products_wide(const gradient_inputs* g, std::size_t w, int gs, int
 #undef HVP_GX
 #undef HVP_GY
 
-// The W window over five rows of one SOGP plane, shifted: A, B or C of a row. W's
-// columns are (3,8,12,8,3) = (1,2,3,2,1) + (2,6,8,6,2) + the middle, so the three column
-// weightings cost one more addition than the two of the gradients.
-// Also returns the smallest and largest value, which decide the overflow counts and the
-// CM arithmetic's width (a min and a max per lane are cheaper than counting each value).
+// W's column weightings of one SOGP plane over five rows: (1,2,3,2,1) in c2, (2,6,8,6,2)
+// in c1 and (3,8,12,8,3) = c1 + c2 + the middle row in c0, which the window sums
+// combine along the row.
 HVP_VECTOR_CLONES
-void window_sum(const int32_t* const* rows, int32_t* __restrict c0, int32_t* __restrict c1, int32_t* __restrict c2,
-                int32_t* __restrict out, std::size_t w, int ws, int32_t& lo, int32_t& hi) {
+void window_columns(const int32_t* const* rows, std::size_t w, int32_t* __restrict c0, int32_t* __restrict c1,
+                    int32_t* __restrict c2) {
     const int32_t* __restrict a = rows[0], * __restrict b = rows[1], * __restrict m = rows[2], * __restrict d = rows[3], * __restrict e = rows[4];
     for (std::size_t x = 0; x < w; ++x) {
         const int32_t o = a[x] + e[x], i = b[x] + d[x], t = i + m[x];
@@ -168,15 +166,49 @@ void window_sum(const int32_t* const* rows, int32_t* __restrict c0, int32_t* __r
         c1[x] = one;
         c0[x] = one + two + m[x];  // 3o + 8i + 12m
     }
-    int32_t small = 0, big = 0;
+}
+
+// The columns of the three planes (xx, yy, xy).
+struct window_planes {
+    const int32_t *c0[3], *c1[3], *c2[3];
+};
+
+// A, B and C of a row (the window sums, shifted) and, in the same pass, its CMs in 32
+// bits, 8 lanes wide: right whenever |A|, |B|, |C| < 2^14, which the caller checks
+// afterwards on each plane's smallest and largest value (lo, hi), redoing the CMs in 64
+// bits otherwise. The products are taken modulo 2^32 so that a row past that bound is
+// only wrong, never undefined, until it is redone.
+HVP_VECTOR_CLONES
+void window_sums_and_cm(const window_planes& p, std::size_t w, int ws, int ks, int32_t threshold, int32_t* __restrict A,
+                        int32_t* __restrict B, int32_t* __restrict C, uint32_t* __restrict out, int32_t* lo,
+                        int32_t* hi) {
+    const int32_t* __restrict a0 = p.c0[0], * __restrict a1 = p.c1[0], * __restrict a2 = p.c2[0];
+    const int32_t* __restrict b0 = p.c0[1], * __restrict b1 = p.c1[1], * __restrict b2 = p.c2[1];
+    const int32_t* __restrict d0 = p.c0[2], * __restrict d1 = p.c1[2], * __restrict d2 = p.c2[2];
+    int32_t lo0 = 0, lo1 = 0, lo2 = 0, hi0 = 0, hi1 = 0, hi2 = 0;
+#define HVP_WINDOW(k) ((k##0 [x] + k##1 [x - 1] + k##1 [x + 1] + k##2 [x - 2] + k##2 [x + 2]) >> ws)
     for (std::size_t x = 2; x + 2 < w; ++x) {
-        const int32_t v = (c0[x] + c1[x - 1] + c1[x + 1] + c2[x - 2] + c2[x + 2]) >> ws;
-        out[x] = v;
-        small = std::min(small, v);
-        big = std::max(big, v);
+        const int32_t a = HVP_WINDOW(a), b = HVP_WINDOW(b), c = HVP_WINDOW(d);
+        A[x] = a;
+        B[x] = b;
+        C[x] = c;
+        lo0 = std::min(lo0, a);
+        hi0 = std::max(hi0, a);
+        lo1 = std::min(lo1, b);
+        hi1 = std::max(hi1, b);
+        lo2 = std::min(lo2, c);
+        hi2 = std::max(hi2, c);
+        const uint32_t ab = uint32_t(a) + uint32_t(b);
+        const int32_t cm = int32_t(uint32_t(a) * uint32_t(b) - uint32_t(c) * uint32_t(c) - ((ab * ab) >> ks));
+        out[x] = (cm > 0 && cm >= threshold) ? uint32_t(cm) : 0u;
     }
-    lo = small;
-    hi = big;
+#undef HVP_WINDOW
+    lo[0] = lo0;
+    lo[1] = lo1;
+    lo[2] = lo2;
+    hi[0] = hi0;
+    hi[1] = hi1;
+    hi[2] = hi2;
 }
 
 // How many of a row's values lie outside [lo, hi]: only run when its minimum or maximum does.
@@ -204,18 +236,6 @@ std::size_t nonzero_columns(const uint32_t* v, int from, int to, int32_t* out) {
     for (; x < to; ++x)
         if (v[x]) out[n++] = x;
     return n;
-}
-
-// CM when |A|, |B|, |C| < 2^14, as always with the paper's settings: every term
-// then fits 32 bits (A*B < 2^28, (A+B)^2 < 2^30), so the loop runs 8 lanes wide.
-HVP_VECTOR_CLONES
-void cm_narrow(const int32_t* __restrict A, const int32_t* __restrict B, const int32_t* __restrict C,
-               uint32_t* __restrict out, std::size_t w, int ks, int32_t threshold) {
-    for (std::size_t x = 2; x + 2 < w; ++x) {
-        const int32_t ab = A[x] + B[x];
-        const int32_t cm = A[x] * B[x] - C[x] * C[x] - ((ab * ab) >> ks);
-        out[x] = (cm > 0 && cm >= threshold) ? uint32_t(cm) : 0u;
-    }
 }
 
 // CM in 64 bits for any other magnitudes; counts CMs past the hardware's 33 bits.
@@ -302,9 +322,11 @@ cm_stage::cm_stage(std::size_t width, const params& p) : width_(width), p_(p) {
     p_.validate();
     for (auto& slot : ring_)
         for (auto& plane : slot) plane.assign(width, 0);
-    c0_.assign(width, 0);
-    c1_.assign(width, 0);
-    c2_.assign(width, 0);
+    for (int plane = 0; plane < 3; ++plane) {
+        c0_[plane].assign(width, 0);
+        c1_[plane].assign(width, 0);
+        c2_[plane].assign(width, 0);
+    }
     for (auto& s : sum_) s.assign(width, 0);
     out_.assign(width, 0);
 }
@@ -338,29 +360,38 @@ void cm_stage::take_row(const cm_row_sink& emit) {
 void cm_stage::compute_row(const cm_row_sink& emit) {
     const int r = rows_in_ - 3;
     const std::size_t w = width_;
-    // out_'s two border columns each side are never written (zero); cm_narrow writes
-    // every other column, cm_wide only the corners' candidates.
+    // out_'s two border columns each side are never written (zero); the narrow CMs
+    // write every other column, cm_wide only the corners' candidates.
     if (w >= 5) {
-        int32_t maxabs = 0;
+        window_planes planes;
         for (int plane = 0; plane < 3; ++plane) {
             const int32_t* rows[5];
             for (int k = 0; k < 5; ++k) rows[k] = rows_[(r - 2 + k) % 5][plane];
+            window_columns(rows, w, c0_[plane].data(), c1_[plane].data(), c2_[plane].data());
+            planes.c0[plane] = c0_[plane].data();
+            planes.c1[plane] = c1_[plane].data();
+            planes.c2[plane] = c2_[plane].data();
+        }
+        const int32_t thr = int32_t(std::min<int64_t>(p_.threshold, std::numeric_limits<int32_t>::max()));
+        int32_t small[3], big[3];
+        window_sums_and_cm(planes, w, p_.window_shift, p_.k_shift, thr, sum_[0].data(), sum_[1].data(), sum_[2].data(),
+                           out_.data(), small, big);
+        int32_t maxabs = 0;
+        for (int plane = 0; plane < 3; ++plane) {
             const value_kind kind = plane < 2 ? value_kind::window_ab : value_kind::window_c;
             const int32_t lo = rule_min(width_of(kind)), hi = rule_max(width_of(kind));
-            int32_t small = 0, big = 0;
-            window_sum(rows, c0_.data(), c1_.data(), c2_.data(), sum_[plane].data(), w, p_.window_shift, small, big);
-            if (small < lo || big > hi) overflow_[kind] += count_outside(sum_[plane].data(), w, lo, hi);
-            maxabs =
-                std::max({maxabs, big,
-                          small == std::numeric_limits<int32_t>::min() ? std::numeric_limits<int32_t>::max() : -small});
+            if (small[plane] < lo || big[plane] > hi) overflow_[kind] += count_outside(sum_[plane].data(), w, lo, hi);
+            const int32_t neg = small[plane] == std::numeric_limits<int32_t>::min()
+                                    ? std::numeric_limits<int32_t>::max()
+                                    : -small[plane];
+            maxabs = std::max({maxabs, big[plane], neg});
         }
-        const int32_t *A = sum_[0].data(), *B = sum_[1].data(), *C = sum_[2].data();
-        if (maxabs < (1 << 14)) {
-            const int32_t thr = int32_t(std::min<int64_t>(p_.threshold, std::numeric_limits<int32_t>::max()));
-            cm_narrow(A, B, C, out_.data(), w, p_.k_shift, thr);
-        } else {
+        // CM when |A|, |B|, |C| < 2^14, as always with the paper's settings: every term
+        // then fits 32 bits (A*B < 2^28, (A+B)^2 < 2^30), which the pass above assumed.
+        if (maxabs >= (1 << 14)) {
             std::fill(out_.begin(), out_.end(), 0u);
-            overflow_[value_kind::cm] += cm_wide(A, B, C, out_.data(), w, p_.k_shift, p_.threshold);
+            overflow_[value_kind::cm] +=
+                cm_wide(sum_[0].data(), sum_[1].data(), sum_[2].data(), out_.data(), w, p_.k_shift, p_.threshold);
         }
     }
     emit(rows_out_++, out_.data());

@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
+#include <string>
+
 using namespace core_test;
 
 namespace {
@@ -145,6 +149,53 @@ TEST(equivalence, in_place_rows_give_the_same_cm_rows_and_corners) {
     EXPECT_EQ(cm_plane, want.cm_plane);
     EXPECT_EQ(got, want.corners);
     EXPECT_FALSE(got.empty());
+}
+
+}  // namespace
+
+namespace {
+
+// Below a gradient shift of 4 the gradients and SOGPs outgrow their widths, so the SOGP
+// stage takes its 32-bit, counting path, and the window sums grow past 2^14, so the CM
+// stage redoes rows in 64 bits: the values stay the reference's all the same (a CM past
+// 32 bits saturates, counted), and the SOGPs past 15 bits are counted one by one.
+TEST(equivalence, small_gradient_shifts_keep_the_true_values_and_count_the_overflows) {
+    const auto img = random_blocks(61, 47, 31, 3);
+    const ref::frame f = to_ref(img);
+    const int64_t u32max = std::numeric_limits<uint32_t>::max();
+    for (int shift = 0; shift <= 4; ++shift) {
+        SCOPED_TRACE("gradient shift " + std::to_string(shift));
+        harris::params p;
+        p.gradient_shift = shift;
+        const auto lib = harris::detect_corners(img, p, true);
+        ref::planes want = ref::compute(f, to_ref(p));
+        for (auto& v : want.cm) v = std::min(v, u32max);
+        uint64_t sogp_outside = 0;
+        std::size_t mismatches = 0;
+        for (std::size_t i = 0; i < img.pixels.size(); ++i) {
+            const auto& s = lib.sogp_plane[i];
+            for (int64_t v : {want.xx[i], want.yy[i], want.xy[i]})
+                sogp_outside += !harris::fits(v, harris::width_of(harris::value_kind::sogp));
+            if (s.xx != want.xx[i] || s.yy != want.yy[i] || s.xy != want.xy[i] || lib.cm_plane[i] != want.cm[i])
+                ++mismatches;
+        }
+        EXPECT_EQ(mismatches, 0u);
+        EXPECT_EQ(lib.overflow[harris::value_kind::sogp], sogp_outside);
+        const auto want_corners = ref::nms(want.cm, f.w, f.h, p.nms_window);
+        ASSERT_EQ(lib.found, want_corners.size());
+        for (std::size_t i = 0; i < lib.corners.size(); ++i) {
+            EXPECT_EQ(lib.corners[i].row, want_corners[i].row) << i;
+            EXPECT_EQ(lib.corners[i].col, want_corners[i].col) << i;
+            EXPECT_EQ(int64_t(lib.corners[i].cm), want_corners[i].cm) << i;
+        }
+        if (shift < 4) {
+            EXPECT_GT(lib.overflow[harris::value_kind::gradient], 0u);
+            // A or B past 16 bits, so past 2^14: those rows' CMs were redone in 64 bits.
+            if (shift < 3) EXPECT_GT(lib.overflow[harris::value_kind::window_ab], 0u);
+        } else {
+            EXPECT_EQ(lib.overflow.total(), 0u);
+        }
+    }
 }
 
 }  // namespace

@@ -99,10 +99,10 @@ private:
     std::size_t width_;
     params p_;
     int rows_in_ = 0, rows_out_ = 0;
-    std::vector<int32_t> ring_[5][3];  // [slot][xx, yy, xy]: rows pushed by copy
-    const int32_t* rows_[5][3] = {};   // where each held row is read from
-    std::vector<int32_t> c0_, c1_, c2_;
-    std::vector<int32_t> sum_[3];  // A, B, C of the row
+    std::vector<int32_t> ring_[5][3];             // [slot][xx, yy, xy]: rows pushed by copy
+    const int32_t* rows_[5][3] = {};              // where each held row is read from
+    std::vector<int32_t> c0_[3], c1_[3], c2_[3];  // W's column weightings per plane
+    std::vector<int32_t> sum_[3];                 // A, B, C of the row
     std::vector<uint32_t> out_;
     overflow_counts overflow_;
 };
