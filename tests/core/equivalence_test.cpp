@@ -191,7 +191,9 @@ TEST(equivalence, small_gradient_shifts_keep_the_true_values_and_count_the_overf
         if (shift < 4) {
             EXPECT_GT(lib.overflow[harris::value_kind::gradient], 0u);
             // A or B past 16 bits, so past 2^14: those rows' CMs were redone in 64 bits.
-            if (shift < 3) EXPECT_GT(lib.overflow[harris::value_kind::window_ab], 0u);
+            if (shift < 3) {
+                EXPECT_GT(lib.overflow[harris::value_kind::window_ab], 0u);
+            }
         } else {
             EXPECT_EQ(lib.overflow.total(), 0u);
         }
