@@ -228,6 +228,7 @@ std::size_t nonzero_columns(const uint32_t* v, int from, int to, int32_t* out) {
     for (; x + 8 <= to; x += 8) {
         const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + x));
         const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + x + 4));
+        if (_mm_movemask_epi8(_mm_cmpeq_epi32(_mm_or_si128(a, b), zero)) == 0xffff) continue;  // the common case
         const unsigned zero_lanes = unsigned(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(a, zero)))) |
                                     unsigned(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(b, zero)))) << 4;
         for (unsigned live = ~zero_lanes & 0xffu; live; live &= live - 1) out[n++] = x + __builtin_ctz(live);
