@@ -65,12 +65,17 @@ private:
     params p_;
     int rows_in_ = 0, rows_out_ = 0;
     // Per ring slot and channel: the raw channel, and the two horizontal weightings
-    // (2,6,8,6,2) and (1,2,3,2,1) that the vertical gradient Hy combines.
+    // (2,6,8,6,2) and (1,2,3,2,1) that the vertical gradient Hy combines. Each fits
+    // 16 bits (at most 24 * 31), so the loops run 16 lanes wide. Each row has `pad`
+    // zeros before and after it, so that loops over whole rows (no scalar ends) may
+    // read two columns past either end.
+    static constexpr std::size_t pad = 8;
     struct row_slot {
-        std::vector<int32_t> ch[3], h1[3], h2[3];
+        std::vector<int16_t> ch[3], h1[3], h2[3];
     };
     row_slot ring_[5];
-    std::vector<int32_t> v1_, v2_, xx_, yy_, xy_;
+    std::vector<int16_t> v1_[3], v2_[3];  // the vertical weightings of the centre row, per channel
+    std::vector<int32_t> xx_, yy_, xy_;
     std::vector<int32_t> zero_;
     overflow_counts overflow_;
 };
@@ -94,10 +99,10 @@ private:
     std::size_t width_;
     params p_;
     int rows_in_ = 0, rows_out_ = 0;
-    std::vector<int32_t> ring_[5][3];  // [slot][xx, yy, xy]: rows pushed by copy
-    const int32_t* rows_[5][3] = {};   // where each held row is read from
-    std::vector<int32_t> c0_, c1_, c2_;
-    std::vector<int32_t> sum_[3];  // A, B, C of the row
+    std::vector<int32_t> ring_[5][3];             // [slot][xx, yy, xy]: rows pushed by copy
+    const int32_t* rows_[5][3] = {};              // where each held row is read from
+    std::vector<int32_t> c0_[3], c1_[3], c2_[3];  // W's column weightings per plane
+    std::vector<int32_t> sum_[3];                 // A, B, C of the row
     std::vector<uint32_t> out_;
     overflow_counts overflow_;
 };
@@ -117,8 +122,10 @@ private:
     int window_, half_;
     int rows_in_ = 0;
     void take_row(const uint32_t* values, const corner_sink& emit);
+    bool is_window_max(const uint32_t* const* rows, int x, uint32_t v) const;
     std::vector<std::vector<uint32_t>> ring_;  // window_ rows pushed by copy
     std::vector<const uint32_t*> rows_;        // where each held row is read from
+    std::vector<int32_t> columns_;             // the centre row's non-zero columns
 };
 
 // The coordinate block RAM of one image: the first `capacity` corners are kept,
