@@ -32,12 +32,13 @@ add_dependencies(hvp_imaging hvp_opencv_io)
 # pictures, sequences, folders and videos (with hvp_imaging's codecs).
 add_library(hvp_memory_sources src/memory_sources.cpp)
 target_link_libraries(hvp_memory_sources PUBLIC hvp_frame_source hvp_pixels)
-add_library(hvp_frame_sources src/frame_sources.cpp)
-target_link_libraries(hvp_frame_sources PUBLIC hvp_memory_sources hvp_imaging)
+# Sequences, folders and videos read ahead, a frame on a thread of their own (read_ahead.h).
+find_package(Threads REQUIRED)
+add_library(hvp_frame_sources src/frame_sources.cpp src/read_ahead.cpp)
+target_link_libraries(hvp_frame_sources PUBLIC hvp_memory_sources hvp_imaging Threads::Threads)
 
 # The displayed frames as compressed PNGs, written on a thread of their own
 # (include/imaging/frame_writer.h): the sink of the CH7301C's on_frame callback,
 # outside the models (which do no file I/O).
-find_package(Threads REQUIRED)
 add_library(hvp_frame_output src/png_deflate.cpp src/frame_writer.cpp)
 target_link_libraries(hvp_frame_output PUBLIC hvp_imaging Threads::Threads PRIVATE Libdeflate::Libdeflate)

@@ -1,6 +1,7 @@
 #include "imaging/frame_sources.h"
 
 #include "imaging/opencv_io.h"
+#include "imaging/read_ahead.h"
 #include "imaging/rgb555.h"
 
 #include <algorithm>
@@ -25,12 +26,14 @@ cv::Mat load(const std::string& path) {
 class file_list_source : public frame_source {
 public:
     file_list_source(std::vector<std::string> files, std::string what, uint64_t max_frames)
-        : files_(std::move(files)), what_(std::move(what)), count_(limit_frames(files_.size(), max_frames, what_)) {
-        load(files_.front());  // an unreadable first picture fails now, not mid-run
-    }
+        : files_(std::move(files)),
+          what_(std::move(what)),
+          count_(limit_frames(files_.size(), max_frames, what_)),
+          first_(load(files_.front())) {}  // an unreadable first picture fails now, not mid-run
     uint64_t frame_count() const override { return count_; }
     cv::Mat frame(uint64_t n) override {
         check_index(n);
+        if (n == 0 && !first_.empty()) return std::move(first_);  // read by the constructor: not read twice
         return load(files_[n]);
     }
     std::string describe() const override { return what_; }
@@ -49,6 +52,7 @@ private:
     std::vector<std::string> files_;
     std::string what_;
     uint64_t count_;
+    cv::Mat first_;  // frame 0 until it is asked for
 };
 
 class video_source : public frame_source {
@@ -140,7 +144,8 @@ std::unique_ptr<frame_source> make_sequence_source(const std::string& pattern, u
     std::vector<std::string> files;
     for (long i = first; fs::exists(numbered(pattern, i)); ++i) files.push_back(numbered(pattern, i));
     if (files.empty()) throw frame_source_error(pattern + ": no picture numbered 0 or 1 (empty sequence)");
-    return std::make_unique<file_list_source>(std::move(files), "sequence " + pattern, max_frames);
+    return std::make_unique<read_ahead_source>(
+        std::make_unique<file_list_source>(std::move(files), "sequence " + pattern, max_frames));
 }
 
 std::unique_ptr<frame_source> make_folder_source(const std::string& dir, uint64_t max_frames) {
@@ -152,11 +157,12 @@ std::unique_ptr<frame_source> make_folder_source(const std::string& dir, uint64_
     if (ec) throw frame_source_error(dir + ": folder cannot be read (" + ec.message() + ")");
     if (files.empty()) throw frame_source_error(dir + ": empty folder (no picture files in it)");
     std::sort(files.begin(), files.end());
-    return std::make_unique<file_list_source>(std::move(files), "folder " + dir, max_frames);
+    return std::make_unique<read_ahead_source>(
+        std::make_unique<file_list_source>(std::move(files), "folder " + dir, max_frames));
 }
 
 std::unique_ptr<frame_source> make_video_source(const std::string& path, uint64_t max_frames) {
-    return std::make_unique<video_source>(path, max_frames);
+    return std::make_unique<read_ahead_source>(std::make_unique<video_source>(path, max_frames));
 }
 
 std::unique_ptr<frame_source> open_frame_source(const std::string& spec, uint64_t max_frames) {

@@ -2,6 +2,7 @@
 // has, and refuses bad input (missing file, unreadable video, empty folder, zero
 // frames) and frames past its end with a message that names the problem.
 #include "imaging/frame_sources.h"
+#include "imaging/read_ahead.h"
 #include "imaging/scene_pacing.h"
 #include "test_files.h"
 
@@ -14,6 +15,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <mutex>
+#include <thread>
 
 #include <unistd.h>
 
@@ -283,14 +286,19 @@ void write_cut_png(const std::string& path, int i) {
     std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 2);
 }
 
-}  // namespace
-
-TEST(frame_source, check_frames_finds_the_first_damaged_picture_the_run_would_use) {
-    temp_dir d;
+// s_0.png .. s_3.png of pictures 0..3, s_2.png cut short.
+void write_damaged_sequence(const temp_dir& d) {
     cv::imwrite(d / "s_0.png", picture(0));
     cv::imwrite(d / "s_1.png", picture(1));
     write_cut_png(d / "s_2.png", 2);
     cv::imwrite(d / "s_3.png", picture(3));
+}
+
+}  // namespace
+
+TEST(frame_source, check_frames_finds_the_first_damaged_picture_the_run_would_use) {
+    temp_dir d;
+    write_damaged_sequence(d);
     // Made without complaint: only the first picture is read then.
     const auto seq = hvp::make_sequence_source(d / "s_%d.png");
     ASSERT_EQ(seq->frame_count(), 4u);
@@ -313,4 +321,163 @@ TEST(frame_source, check_frames_has_nothing_more_to_check_for_sources_read_whole
     EXPECT_NO_THROW(hvp::make_scene_source(hvp::stereo_view::left)->check_frames(100000));
     write_cut_png(d / "cut.png", 1);
     expect_error([&] { hvp::make_picture_source(d / "cut.png"); }, (d / "cut.png") + ": corrupt or truncated PNG");
+}
+
+// Reading ahead (imaging/read_ahead.h): frame n + 1 is read on a thread of its own
+// while frame n is used, and the source gives exactly what the wrapped one gives.
+namespace {
+
+// Pictures in memory that note which frames were read, on which thread, and fail
+// at one frame if told to.
+class recording_source : public frame_source {
+public:
+    explicit recording_source(unsigned n, uint64_t fail_at = UINT64_MAX) : fail_at_(fail_at) {
+        for (unsigned i = 0; i < n; ++i) pictures_.push_back(picture(int(i)));
+    }
+    uint64_t frame_count() const override { return pictures_.size(); }
+    cv::Mat frame(uint64_t n) override {
+        check_index(n);
+        {
+            std::lock_guard<std::mutex> l(m_);
+            reads_.push_back(n);
+            threads_.push_back(std::this_thread::get_id());
+        }
+        if (n == fail_at_) throw frame_source_error("recorded pictures: frame " + std::to_string(n) + " is damaged");
+        return pictures_[n].clone();
+    }
+    std::string describe() const override { return "recorded pictures"; }
+    std::vector<uint64_t> reads() const {
+        std::lock_guard<std::mutex> l(m_);
+        return reads_;
+    }
+    std::vector<std::thread::id> threads() const {
+        std::lock_guard<std::mutex> l(m_);
+        return threads_;
+    }
+
+private:
+    std::vector<cv::Mat> pictures_;
+    uint64_t fail_at_;
+    mutable std::mutex m_;
+    std::vector<uint64_t> reads_;
+    std::vector<std::thread::id> threads_;
+};
+
+std::size_t threads_of_this_process() {
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator("/proc/self/task")) n += e.is_directory();
+    return n;
+}
+
+}  // namespace
+
+TEST(read_ahead_source, reads_the_next_frame_on_its_own_thread_and_nothing_past_the_end) {
+    auto inner = std::make_unique<recording_source>(4);
+    const recording_source& rec = *inner;
+    hvp::read_ahead_source s(std::move(inner));
+    EXPECT_EQ(s.frame_count(), 4u);
+    EXPECT_EQ(s.describe(), "recorded pictures");
+    EXPECT_TRUE(rec.reads().empty());  // nothing read before it is asked for
+    for (int i = 0; i < 4; ++i) EXPECT_TRUE(same(s.frame(i), picture(i))) << i;
+    // Each frame read once, in order: the first when asked, the others ahead.
+    EXPECT_EQ(rec.reads(), (std::vector<uint64_t>{0, 1, 2, 3}));
+    EXPECT_EQ(s.hits(), 3u);
+    EXPECT_EQ(s.misses(), 1u);
+    const auto threads = rec.threads();
+    EXPECT_EQ(threads[0], std::this_thread::get_id());
+    for (int i = 1; i < 4; ++i) EXPECT_NE(threads[i], std::this_thread::get_id()) << i;
+    expect_error([&] { s.frame(4); }, "recorded pictures: frame 4 asked for, but it has only 4 frame(s)");
+    EXPECT_EQ(rec.reads().size(), 4u);
+}
+
+TEST(read_ahead_source, frames_asked_out_of_order_are_read_when_asked) {
+    auto inner = std::make_unique<recording_source>(5);
+    const recording_source& rec = *inner;
+    hvp::read_ahead_source s(std::move(inner));
+    EXPECT_TRUE(same(s.frame(0), picture(0)));
+    EXPECT_TRUE(same(s.frame(3), picture(3)));  // frame 1 was read ahead in vain
+    EXPECT_TRUE(same(s.frame(0), picture(0)));  // back: frame 4's read finished first (or never began)
+    EXPECT_TRUE(same(s.frame(1), picture(1)));
+    EXPECT_TRUE(same(s.frame(1), picture(1)));  // the same frame twice: read again
+    EXPECT_EQ(s.hits(), 1u);                    // frame 1 after frame 0
+    const auto reads = rec.reads();
+    // The asked-for frames in order among them (0, 3, 0, 1, 1), whatever was read ahead between.
+    std::vector<uint64_t> asked = {0, 3, 0, 1, 1};
+    std::size_t k = 0;
+    for (uint64_t r : reads)
+        if (k < asked.size() && r == asked[k]) ++k;
+    EXPECT_EQ(k, asked.size());
+}
+
+TEST(read_ahead_source, a_frame_that_fails_fails_when_asked_for_and_nothing_is_read_after_it) {
+    auto inner = std::make_unique<recording_source>(5, 2);
+    const recording_source& rec = *inner;
+    hvp::read_ahead_source s(std::move(inner));
+    EXPECT_TRUE(same(s.frame(0), picture(0)));
+    EXPECT_TRUE(same(s.frame(1), picture(1)));  // frame 2 has failed ahead: not this frame's business
+    expect_error([&] { s.frame(2); }, "recorded pictures: frame 2 is damaged");
+    EXPECT_EQ(rec.reads(), (std::vector<uint64_t>{0, 1, 2}));
+    // Asked again, it is read again (and fails again); a later frame can still be had.
+    expect_error([&] { s.frame(2); }, "recorded pictures: frame 2 is damaged");
+    EXPECT_TRUE(same(s.frame(4), picture(4)));
+}
+
+TEST(read_ahead_source, leaves_no_thread_behind) {
+    const std::size_t before = threads_of_this_process();
+    {
+        hvp::read_ahead_source s(std::make_unique<recording_source>(3));
+        EXPECT_EQ(threads_of_this_process(), before);  // none until a frame is read ahead
+        s.frame(0);
+        EXPECT_EQ(threads_of_this_process(), before + 1);
+    }
+    EXPECT_EQ(threads_of_this_process(), before);
+    {
+        // Destroyed while frame 1 may still be being read: the read finishes, the thread ends.
+        hvp::read_ahead_source s(std::make_unique<recording_source>(3));
+        s.frame(0);
+    }
+    EXPECT_EQ(threads_of_this_process(), before);
+}
+
+// The sources that read files read ahead, with the messages they always had.
+TEST(read_ahead_source, sequences_folders_and_videos_read_ahead_and_fail_at_the_damaged_picture) {
+    temp_dir d;
+    write_damaged_sequence(d);
+    std::string expected;
+    try {
+        imaging::load_picture(d / "s_2.png");
+    } catch (const imaging::image_error& e) {
+        expected = e.what();
+    }
+    ASSERT_NE(expected.find("s_2.png: corrupt or truncated PNG (libpng: "), std::string::npos) << expected;
+    for (const auto& s : {hvp::make_sequence_source(d / "s_%d.png"), hvp::make_folder_source(d.path.string())}) {
+        auto* ra = dynamic_cast<hvp::read_ahead_source*>(s.get());
+        ASSERT_NE(ra, nullptr) << s->describe();
+        EXPECT_TRUE(same(s->frame(0), picture(0)));
+        EXPECT_TRUE(same(s->frame(1), picture(1)));
+        try {
+            s->frame(2);
+            ADD_FAILURE() << "frame 2 is damaged";
+        } catch (const frame_source_error& e) {
+            EXPECT_EQ(std::string(e.what()), expected);
+        }
+        EXPECT_TRUE(same(s->frame(3), picture(3)));
+        EXPECT_EQ(ra->hits(), 2u);  // frames 1 and 2 (which failed ahead)
+    }
+    const std::string clip = d / "clip.avi";
+    {
+        cv::VideoWriter w(clip, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, cv::Size(64, 48));
+        ASSERT_TRUE(w.isOpened());
+        for (int i = 0; i < 3; ++i) w.write(picture(i));
+    }
+    auto video = hvp::make_video_source(clip);
+    auto unwrapped = dynamic_cast<hvp::read_ahead_source*>(video.get());
+    ASSERT_NE(unwrapped, nullptr);
+    cv::VideoCapture cap(clip);
+    for (int i = 0; i < 3; ++i) {
+        cv::Mat want;
+        ASSERT_TRUE(cap.read(want));
+        EXPECT_TRUE(same(video->frame(i), want)) << i;
+    }
+    EXPECT_EQ(unwrapped->hits(), 2u);
 }
