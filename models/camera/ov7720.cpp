@@ -5,6 +5,11 @@
 
 #include <opencv2/imgproc.hpp>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <tmmintrin.h>
+#endif
+
+#include <array>
 #include <iomanip>
 #include <sstream>
 
@@ -87,6 +92,92 @@ uint16_t colour_bar(unsigned col, unsigned width, bool rgb565, bool swap_rb) {
     const unsigned r = c[swap_rb ? 2 : 0], g = c[1], b = c[swap_rb ? 0 : 2];
     return rgb565 ? uint16_t((r * 31) << 11 | (g * 63) << 5 | b * 31)
                   : uint16_t((r * 31) << 10 | (g * 31) << 5 | b * 31);
+}
+// One row of BGR pixels as the sensor sends them: RGB555 is c8 >> 3 on each channel
+// (imaging::to_rgb555), RGB565 keeps six green bits (g8 >> 2); COM3[5] puts blue in
+// red's bits and red in blue's; the word goes MSB first unless COM3[3] swaps it.
+struct pixel_format {
+    bool rgb565, swap_rb, swap_bytes;
+};
+
+void convert_pixels(const uint8_t* bgr, unsigned n, uint8_t* out, pixel_format f) {
+    for (unsigned c = 0; c < n; ++c) {
+        const unsigned b = bgr[3 * c], g = bgr[3 * c + 1], r = bgr[3 * c + 2];
+        const unsigned hi = (f.swap_rb ? b : r) >> 3, lo = (f.swap_rb ? r : b) >> 3;
+        const unsigned p = f.rgb565 ? hi << 11 | (g >> 2) << 5 | lo : hi << 10 | (g >> 3) << 5 | lo;
+        out[2 * c] = uint8_t(f.swap_bytes ? p : p >> 8);
+        out[2 * c + 1] = uint8_t(f.swap_bytes ? p >> 8 : p);
+    }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+// The same, 16 pixels at a time with SSSE3 (every x86-64 made since 2008; the
+// loader's CPU check picks it): the three channels gathered from 48 bytes by
+// shuffles, each output byte made from its channels' bits (the word's high byte
+// holds red and green's top bits, the low byte green's rest and blue), then the
+// bytes interleaved in the order asked. Byte shifts are 16-bit shifts, masked.
+using gather_masks = std::array<std::array<std::array<uint8_t, 16>, 3>, 3>;
+
+// gather[k][j]: which byte of block j (bytes 16j..16j+15) is channel k of pixel i (else none).
+const gather_masks& gather() {
+    static const gather_masks g = [] {
+        gather_masks m{};
+        for (int k = 0; k < 3; ++k)
+            for (int j = 0; j < 3; ++j)
+                for (int i = 0; i < 16; ++i) {
+                    const int at = 3 * i + k - 16 * j;
+                    m[k][j][i] = at >= 0 && at < 16 ? uint8_t(at) : 0x80;
+                }
+        return m;
+    }();
+    return g;
+}
+
+__attribute__((target("ssse3"))) inline __m128i channel(const gather_masks& m, int k, __m128i a, __m128i b, __m128i c) {
+    const auto mask = [&](int j) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(m[k][j].data())); };
+    return _mm_or_si128(_mm_or_si128(_mm_shuffle_epi8(a, mask(0)), _mm_shuffle_epi8(b, mask(1))),
+                        _mm_shuffle_epi8(c, mask(2)));
+}
+
+__attribute__((target("ssse3"))) void convert_pixels_ssse3(const uint8_t* bgr, unsigned n, uint8_t* out,
+                                                           pixel_format f) {
+    const gather_masks& m = gather();
+    const auto bits = [](int v) { return _mm_set1_epi8(char(v)); };
+    unsigned c = 0;
+    for (; c + 16 <= n; c += 16) {
+        const uint8_t* s = bgr + 3 * std::size_t(c);
+        const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s));
+        const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s + 16));
+        const __m128i d = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s + 32));
+        const __m128i hi = channel(m, f.swap_rb ? 0 : 2, a, b, d), g = channel(m, 1, a, b, d),
+                      lo = channel(m, f.swap_rb ? 2 : 0, a, b, d);
+        __m128i high, low;
+        const __m128i lo5 = _mm_and_si128(_mm_srli_epi16(lo, 3), bits(0x1F));  // lo >> 3
+        if (f.rgb565) {
+            // hi5 << 3 | g >> 5 ; (g >> 2 & 7) << 5 | lo5
+            high = _mm_or_si128(_mm_and_si128(hi, bits(0xF8)), _mm_and_si128(_mm_srli_epi16(g, 5), bits(0x07)));
+            low = _mm_or_si128(_mm_and_si128(_mm_slli_epi16(g, 3), bits(0xE0)), lo5);
+        } else {
+            // hi5 << 2 | g >> 6 ; (g >> 3 & 7) << 5 | lo5
+            high = _mm_or_si128(_mm_and_si128(_mm_srli_epi16(hi, 1), bits(0x7C)),
+                                _mm_and_si128(_mm_srli_epi16(g, 6), bits(0x03)));
+            low = _mm_or_si128(_mm_and_si128(_mm_slli_epi16(g, 2), bits(0xE0)), lo5);
+        }
+        const __m128i first = f.swap_bytes ? low : high, second = f.swap_bytes ? high : low;
+        uint8_t* o = out + 2 * std::size_t(c);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(o), _mm_unpacklo_epi8(first, second));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(o + 16), _mm_unpackhi_epi8(first, second));
+    }
+    convert_pixels(bgr + 3 * std::size_t(c), n - c, out + 2 * std::size_t(c), f);
+}
+#endif
+
+void convert_row(const uint8_t* bgr, unsigned n, uint8_t* out, pixel_format f) {
+#if defined(__x86_64__) && defined(__GNUC__)
+    static const bool ssse3 = __builtin_cpu_supports("ssse3");
+    if (ssse3) return convert_pixels_ssse3(bgr, n, out, f);
+#endif
+    convert_pixels(bgr, n, out, f);
 }
 }  // namespace
 
@@ -220,11 +311,11 @@ bool ov7720::prepare_frame(const window& win, bool rgb565, bool swap) {
         want.mirror = com3 & COM3_MIRROR;
         want.flip = com3 & COM3_VFLIP;
     }
-    const auto put = [swap](uint8_t* d, uint16_t p) {
-        d[0] = uint8_t(swap ? p & 0xFF : p >> 8);
-        d[1] = uint8_t(swap ? p >> 8 : p & 0xFF);
-    };
     if (want.colour_bars) {
+        const auto put = [swap](uint8_t* d, uint16_t p) {
+            d[0] = uint8_t(swap ? p & 0xFF : p >> 8);
+            d[1] = uint8_t(swap ? p >> 8 : p & 0xFF);
+        };
         if (converted_ == want) return true;
         // The bars come from the DSP, after the array: mirror and flip do not move them.
         bytes_.resize(2 * std::size_t(win.w) * win.h);
@@ -258,20 +349,19 @@ bool ov7720::prepare_frame(const window& win, bool rgb565, bool swap) {
     if (want.qvga) pic = imaging::average_2x2(pic);
     const unsigned iw = unsigned(pic.cols), ih = unsigned(pic.rows);
     bytes_.resize(2 * std::size_t(win.w) * win.h);
+    const pixel_format format{rgb565, want.swap_rb, swap};
+    // Mirror reads the window's columns from the array's other side: the same pixels, in reverse order.
+    const unsigned first_col = want.mirror ? iw - win.x - win.w : win.x;
     for (unsigned r = 0; r < win.h; ++r) {
         // Flip and mirror act on the array readout, so on the whole window.
         const unsigned sr = want.flip ? ih - 1 - (win.y + r) : win.y + r;
-        const uint8_t* src = pic.ptr<uint8_t>(int(sr));
         uint8_t* d = &bytes_[2 * std::size_t(r) * win.w];
-        for (unsigned c = 0; c < win.w; ++c, d += 2) {
-            const unsigned sc = want.mirror ? iw - 1 - (win.x + c) : win.x + c;
-            const uint8_t* bgr = src + 3 * sc;
-            // RGB555 is c8 >> 3 on each channel (imaging::to_rgb555); RGB565 keeps six green bits, g8 >> 2.
-            // COM3[5] puts blue in red's bits and red in blue's.
-            const unsigned r5 = bgr[want.swap_rb ? 0 : 2] >> 3, b5 = bgr[want.swap_rb ? 2 : 0] >> 3;
-            put(d, rgb565 ? uint16_t(r5 << 11 | unsigned(bgr[1] >> 2) << 5 | b5)
-                          : uint16_t(r5 << 10 | unsigned(bgr[1] >> 3) << 5 | b5));
-        }
+        convert_row(pic.ptr<uint8_t>(int(sr)) + 3 * std::size_t(first_col), win.w, d, format);
+        if (want.mirror)
+            for (unsigned a = 0, b = win.w - 1; a < b; ++a, --b) {
+                std::swap(d[2 * a], d[2 * b]);
+                std::swap(d[2 * a + 1], d[2 * b + 1]);
+            }
     }
     converted_ = want;
     ++conversions_;

@@ -118,6 +118,47 @@ TEST(ov7720, mirror_and_flip) {
     expect_frame(b.rec, 0, false, [&](unsigned r, unsigned c) { return word555(pic.at<cv::Vec3b>(479 - r, 639 - c)); });
 }
 
+// Every output setting (RGB555/565, COM3's red-blue and byte swaps, mirror) on a
+// window whose width is no multiple of 16 (the conversion works 16 pixels at a
+// time, and the rest one by one): each pixel against the formula.
+TEST(ov7720, every_format_swap_and_mirror_on_an_odd_window_is_exact) {
+    const cv::Mat pic = random_picture(640, 480, 11);
+    bench b("b", still(pic, 16));
+    const auto setting = [&](unsigned i) {
+        const bool rgb565 = i & 1, swap_rb = i & 2, swap_bytes = i & 4, mirror = i & 8;
+        b.sensor.write_register(ov::COM7, rgb565 ? ov::COM7_VGA_RGB565 : ov::COM7_VGA_RGB555);
+        b.sensor.write_register(ov::COM3,
+                                uint8_t((swap_rb ? ov::COM3_SWAP_RB : 0) | (swap_bytes ? ov::COM3_SWAP_BYTES : 0) |
+                                        (mirror ? ov::COM3_MIRROR : 0)));
+        b.sensor.write_register(ov::HSTART, ov::HSTART_RESET + 10);  // 40 columns in
+        b.sensor.write_register(ov::HSIZE, 0x53);                    // 332 columns ...
+        b.sensor.write_register(ov::HREF, 0x01);                     // ... and one: 333
+    };
+    setting(0);
+    hvp::testing::run([&] {
+        wait(pclk(frame) - sc_time(1, SC_US));
+        for (unsigned i = 1; i < 16; ++i) {
+            setting(i);  // taken at the next frame start
+            wait(pclk(frame));
+        }
+    });
+    std::vector<unsigned> rows(16);
+    for (const auto& r : b.rec.rows) {
+        const unsigned i = unsigned(r.frame);
+        ASSERT_LT(i, 16u);
+        const bool rgb565 = i & 1, swap_rb = i & 2, swap_bytes = i & 4, mirror = i & 8;
+        ASSERT_EQ(r.bytes.size(), 2u * 333);
+        for (unsigned c = 0; c < 333; ++c) {
+            cv::Vec3b p = pic.at<cv::Vec3b>(int(r.index), int(mirror ? 639 - (40 + c) : 40 + c));
+            if (swap_rb) std::swap(p[0], p[2]);
+            ASSERT_EQ(word_at(r.bytes, c, swap_bytes), rgb565 ? word565(p) : word555(p))
+                << "setting " << i << " row " << r.index << " col " << c;
+        }
+        ++rows[i];
+    }
+    for (unsigned i = 0; i < 16; ++i) EXPECT_EQ(rows[i], 480u) << "setting " << i;
+}
+
 TEST(ov7720, window_registers_crop_the_output_and_move_href) {
     const cv::Mat pic = random_picture(640, 480, 5);
     bench b("b", still(pic));
