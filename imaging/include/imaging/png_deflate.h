@@ -16,7 +16,9 @@
 
 #include "harris/pipeline.h"
 
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -41,16 +43,25 @@ public:
     void write(const std::string& path, const harris::image555& frame);
 
 private:
-    void compress(const harris::image555& frame, std::vector<uint8_t>& out);
+    // A byte buffer whose growth leaves the new bytes as they are: no zero-filling,
+    // so pages nobody writes (the end of the compression bound) are never touched
+    // (a fresh page costs a fault, several microseconds on a virtualised host).
+    struct bytes {
+        std::unique_ptr<uint8_t[]> data;
+        std::size_t size = 0, capacity = 0;
+        void resize(std::size_t n);  // what it held is lost when it grows
+    };
+    // The PNG of frame, kept with the last two pictures': encoded anew, or reused.
+    const bytes& png_of(const harris::image555& frame);
+    void compress(const harris::image555& frame, bytes& out);
 
     libdeflate_compressor* compressor_;
-    std::vector<uint8_t> raw_, png_;
+    bytes raw_;
     struct encoded {
         harris::image555 frame;
-        std::vector<uint8_t> png;
-    } recent_[2];               // the last two pictures and their PNGs
-    unsigned oldest_ = 0;       // the entry the next new picture replaces
-    std::vector<uint8_t> out_;  // write()'s bytes, reused
+        bytes png;
+    } recent_[2];          // the last two pictures and their PNGs
+    unsigned oldest_ = 0;  // the entry the next new picture replaces
 };
 
 }  // namespace imaging
