@@ -5,9 +5,12 @@
 #include "imaging/rgb555.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 namespace hvp {
 namespace fs = std::filesystem;
@@ -38,17 +41,39 @@ public:
     }
     std::string describe() const override { return what_; }
     void check_frames(uint64_t n) const override {
-        // Frame 0 was read whole by the constructor.
-        for (uint64_t i = 1; i < std::min(n, count_); ++i) {
-            try {
-                imaging::check_picture(files_[i]);
-            } catch (const imaging::image_error& e) {
-                throw frame_source_error(what_ + ": frame " + std::to_string(i) + ": " + e.what());
-            }
-        }
+        // Frame 0 was read whole by the constructor. The rest in two halves, the second on
+        // a thread of its own (nothing else runs yet: the machine's other core is free);
+        // the first damaged picture is the first half's if it has one.
+        const uint64_t end = std::min(n, count_);
+        if (end <= 1) return;
+        const uint64_t mid = 1 + (end - 1) / 2;
+        std::exception_ptr later;
+        std::atomic<bool> stop{false};  // the first half failed: the second's answer is not needed
+        std::thread second;
+        if (mid < end) second = std::thread([&] { later = check_range(mid, end, &stop); });
+        std::exception_ptr first = check_range(1, mid, nullptr);
+        stop = bool(first);
+        if (second.joinable()) second.join();
+        if (first) std::rethrow_exception(first);
+        if (later) std::rethrow_exception(later);
     }
 
 private:
+    // The first failure among frames [from, to), or none; gives up once *stop is set.
+    std::exception_ptr check_range(uint64_t from, uint64_t to, const std::atomic<bool>* stop) const {
+        for (uint64_t i = from; i < to && !(stop && *stop); ++i) {
+            try {
+                imaging::check_picture(files_[i]);
+            } catch (const imaging::image_error& e) {
+                return std::make_exception_ptr(
+                    frame_source_error(what_ + ": frame " + std::to_string(i) + ": " + e.what()));
+            } catch (...) {
+                return std::current_exception();
+            }
+        }
+        return nullptr;
+    }
+
     std::vector<std::string> files_;
     std::string what_;
     uint64_t count_;

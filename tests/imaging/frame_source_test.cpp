@@ -312,6 +312,23 @@ TEST(frame_source, check_frames_finds_the_first_damaged_picture_the_run_would_us
     expect_error([&] { folder->check_frames(4); }, "folder " + d.path.string() + ": frame 2: " + (d / "s_2.png"));
     // A source limited to its first frames checks no further.
     EXPECT_NO_THROW(hvp::make_sequence_source(d / "s_%d.png", 2)->check_frames(4));
+    EXPECT_NO_THROW(seq->check_frames(0));
+    EXPECT_NO_THROW(seq->check_frames(1));
+}
+
+// The pictures are checked in two halves at once: of several damaged ones, the
+// first is named, whichever half it is in.
+TEST(frame_source, check_frames_names_the_first_of_several_damaged_pictures) {
+    temp_dir d;
+    for (int i = 0; i < 9; ++i) cv::imwrite(d / ("s_" + std::to_string(i) + ".png"), picture(i));
+    write_cut_png(d / "s_7.png", 7);
+    const auto seq = hvp::make_sequence_source(d / "s_%d.png");
+    expect_error([&] { seq->check_frames(9); }, ": frame 7: " + (d / "s_7.png"));  // second half only
+    write_cut_png(d / "s_2.png", 2);
+    for (uint64_t n : {4u, 8u, 9u}) expect_error([&] { seq->check_frames(n); }, ": frame 2: " + (d / "s_2.png"));
+    write_cut_png(d / "s_6.png", 6);  // two in the second half
+    cv::imwrite(d / "s_2.png", picture(2));
+    expect_error([&] { seq->check_frames(9); }, ": frame 6: " + (d / "s_6.png"));
 }
 
 TEST(frame_source, check_frames_has_nothing_more_to_check_for_sources_read_whole) {
