@@ -5,6 +5,7 @@
 #include "imaging/rgb555.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstdio>
 #include <exception>
@@ -17,13 +18,34 @@ namespace fs = std::filesystem;
 
 namespace {
 
-cv::Mat load(const std::string& path) {
+cv::Mat load(const std::string& path, cv::Mat reuse = cv::Mat()) {
     try {
-        return imaging::load_picture(path);
+        return imaging::load_picture(path, std::move(reuse));
     } catch (const imaging::image_error& e) {
         throw frame_source_error(e.what());
     }
 }
+
+// The pictures a source handed out last, so that the next one is decoded into the
+// pixels of one that nobody holds any more (the sensor drops each once converted):
+// fresh memory would cost a page fault each 4 KB at every picture.
+class picture_buffers {
+public:
+    // A buffer only this holds (or an empty one), to decode into; the picture decoded
+    // is then kept in it by the caller.
+    cv::Mat& spare() {
+        for (cv::Mat& m : kept_)
+            if (m.empty() || (m.u && __atomic_load_n(&m.u->refcount, __ATOMIC_ACQUIRE) == 1)) return m;
+        cv::Mat& m = kept_[next_++ % kept_.size()];
+        m.release();  // all held: whoever holds that one keeps it, the next picture is new
+        return m;
+    }
+
+private:
+    // One with the sensor, one read ahead, one being read.
+    std::array<cv::Mat, 3> kept_;
+    unsigned next_ = 0;
+};
 
 // A list of picture files, read when asked for (a long sequence need not fit in memory).
 class file_list_source : public frame_source {
@@ -37,7 +59,9 @@ public:
     cv::Mat frame(uint64_t n) override {
         check_index(n);
         if (n == 0 && !first_.empty()) return std::move(first_);  // read by the constructor: not read twice
-        return load(files_[n]);
+        cv::Mat& into = buffers_.spare();
+        into = load(files_[n], into);
+        return into;
     }
     std::string describe() const override { return what_; }
     void check_frames(uint64_t n) const override {
@@ -78,6 +102,7 @@ private:
     std::string what_;
     uint64_t count_;
     cv::Mat first_;  // frame 0 until it is asked for
+    picture_buffers buffers_;
 };
 
 class video_source : public frame_source {

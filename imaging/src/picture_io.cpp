@@ -178,9 +178,13 @@ cv::Mat decode_jpeg_png(const std::string& path) {
     return m;
 }
 
-cv::Mat load_picture(const std::string& path) {
+cv::Mat load_picture(const std::string& path) { return load_picture(path, cv::Mat()); }
+
+cv::Mat load_picture(const std::string& path, cv::Mat reuse) {
     require_readable(path);
-    cv::Mat m;
+    // The decoders make a one-channel picture of 3 x width bytes a row, then view it as BGR.
+    cv::Mat m = reuse.isContinuous() && reuse.channels() == 3 ? reuse.reshape(1) : cv::Mat();
+    reuse.release();
     std::string why;
     switch (decode_here(path, m, why, false)) {
     case outcome::decoded: return m;

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include <unistd.h>
@@ -497,4 +498,27 @@ TEST(read_ahead_source, sequences_folders_and_videos_read_ahead_and_fail_at_the_
         EXPECT_TRUE(same(video->frame(i), want)) << i;
     }
     EXPECT_EQ(unwrapped->hits(), 2u);
+}
+
+// A sequence decodes each picture into the pixels of one handed out before once
+// nobody holds it (fresh memory costs a page fault each 4 KB), and never into one
+// somebody still holds.
+TEST(read_ahead_source, pictures_reuse_the_buffers_nobody_holds_and_never_one_that_is_held) {
+    temp_dir d;
+    for (int i = 0; i < 8; ++i) cv::imwrite(d / ("s_" + std::to_string(i) + ".png"), picture(i));
+    const auto s = hvp::make_sequence_source(d / "s_%d.png");
+    s->frame(0);
+    const cv::Mat held = s->frame(1);  // kept to the end
+    const uint8_t* first_buffer = nullptr;
+    std::set<const uint8_t*> buffers;
+    for (int i = 2; i < 8; ++i) {
+        const cv::Mat m = s->frame(i);
+        EXPECT_TRUE(same(m, picture(i))) << i;
+        EXPECT_NE(m.data, held.data) << i;
+        if (i == 2) first_buffer = m.data;
+        buffers.insert(m.data);
+    }
+    EXPECT_TRUE(same(held, picture(1)));
+    EXPECT_TRUE(buffers.count(first_buffer));
+    EXPECT_LE(buffers.size(), 2u);  // frames 2..7 in two buffers: the one used and the one read ahead
 }

@@ -28,6 +28,10 @@ cv::Mat to_bgr(const harris::image555& frame);
 // A truncated or corrupt JPEG or PNG is an image_error (libjpeg's warnings and
 // libpng's errors), never a partly grey picture.
 cv::Mat load_picture(const std::string& path);
+// The same, decoding a JPEG or PNG into `reuse`'s pixels when it has the picture's
+// size and type (nobody else may hold them): a sequence's pictures then cost no
+// fresh memory, whose first touch is a page fault each 4 KB.
+cv::Mat load_picture(const std::string& path, cv::Mat reuse);
 // The picture when the file is a JPEG or PNG that the built-in decoders take whole
 // (no EXIF, not CMYK; 8-bit grey or RGB PNG without transparency or interlacing),
 // else empty: load_picture then asks OpenCV. Throws image_error when the file is a
