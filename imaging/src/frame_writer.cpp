@@ -40,22 +40,9 @@ void frame_writer::write(std::string path, harris::image555&& frame) {
 }
 
 void frame_writer::drain() {
-    std::unique_ptr<png_deflate_encoder> enc;
-    std::string failed;
+    // Only waits: an encoder of its own here would finish the last picture sooner, but its
+    // fresh buffers (~450 pages, a fault each) cost about what the encoding saves.
     std::unique_lock<std::mutex> l(m_);
-    while (!queue_.empty()) {
-        if (!enc && failed.empty()) {
-            l.unlock();
-            try {
-                enc = std::make_unique<png_deflate_encoder>(level_);
-            } catch (const std::exception& e) {
-                failed = e.what();
-            }
-            l.lock();
-            continue;
-        }
-        write_front(l, enc.get(), failed);
-    }
     changed_.wait(l, [&] { return queue_.empty() && busy_ == 0; });
 }
 

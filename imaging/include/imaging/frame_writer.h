@@ -35,9 +35,7 @@ public:
     // (no allocation, no fresh pages a frame).
     void write(std::string path, const harris::image555& frame);
     void write(std::string path, harris::image555&& frame);
-    // Returns once every queued frame is written (or failed). The calling thread
-    // encodes queued frames too, so the end of a run waits for about one picture,
-    // not for the whole queue on the writer's thread.
+    // Returns once every queued frame is written (or failed).
     void drain();
     // The first failure, naming the file; "" when every write succeeded.
     std::string error() const;
@@ -58,7 +56,7 @@ private:
     std::condition_variable changed_;
     std::deque<job> queue_;
     std::vector<harris::image555> spare_;  // written pictures' buffers, for the next copies
-    unsigned busy_ = 0;                    // jobs being written, by the writer thread and drain()
+    unsigned busy_ = 0;                    // jobs being written by the writer thread
     bool stop_ = false;
     std::string error_;
     uint64_t written_ = 0;
