@@ -1,54 +1,108 @@
 #include "imaging/frame_sources.h"
 
 #include "imaging/opencv_io.h"
+#include "imaging/read_ahead.h"
 #include "imaging/rgb555.h"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 namespace hvp {
 namespace fs = std::filesystem;
 
 namespace {
 
-cv::Mat load(const std::string& path) {
+cv::Mat load(const std::string& path, cv::Mat reuse = cv::Mat()) {
     try {
-        return imaging::load_picture(path);
+        return imaging::load_picture(path, std::move(reuse));
     } catch (const imaging::image_error& e) {
         throw frame_source_error(e.what());
     }
 }
 
+// The pictures a source handed out last, so that the next one is decoded into the
+// pixels of one that nobody holds any more (the sensor drops each once converted):
+// fresh memory would cost a page fault each 4 KB at every picture.
+class picture_buffers {
+public:
+    // A buffer only this holds (or an empty one), to decode into; the picture decoded
+    // is then kept in it by the caller.
+    cv::Mat& spare() {
+        for (cv::Mat& m : kept_)
+            if (m.empty() || (m.u && __atomic_load_n(&m.u->refcount, __ATOMIC_ACQUIRE) == 1)) return m;
+        cv::Mat& m = kept_[next_++ % kept_.size()];
+        m.release();  // all held: whoever holds that one keeps it, the next picture is new
+        return m;
+    }
+
+private:
+    // One with the sensor, one read ahead, one being read.
+    std::array<cv::Mat, 3> kept_;
+    unsigned next_ = 0;
+};
+
 // A list of picture files, read when asked for (a long sequence need not fit in memory).
 class file_list_source : public frame_source {
 public:
     file_list_source(std::vector<std::string> files, std::string what, uint64_t max_frames)
-        : files_(std::move(files)), what_(std::move(what)), count_(limit_frames(files_.size(), max_frames, what_)) {
-        load(files_.front());  // an unreadable first picture fails now, not mid-run
-    }
+        : files_(std::move(files)),
+          what_(std::move(what)),
+          count_(limit_frames(files_.size(), max_frames, what_)),
+          first_(load(files_.front())) {}  // an unreadable first picture fails now, not mid-run
     uint64_t frame_count() const override { return count_; }
     cv::Mat frame(uint64_t n) override {
         check_index(n);
-        return load(files_[n]);
+        if (n == 0 && !first_.empty()) return std::move(first_);  // read by the constructor: not read twice
+        cv::Mat& into = buffers_.spare();
+        into = load(files_[n], into);
+        return into;
     }
     std::string describe() const override { return what_; }
     void check_frames(uint64_t n) const override {
-        // Frame 0 was read whole by the constructor.
-        for (uint64_t i = 1; i < std::min(n, count_); ++i) {
-            try {
-                imaging::check_picture(files_[i]);
-            } catch (const imaging::image_error& e) {
-                throw frame_source_error(what_ + ": frame " + std::to_string(i) + ": " + e.what());
-            }
-        }
+        // Frame 0 was read whole by the constructor. The rest in two halves, the second on
+        // a thread of its own (nothing else runs yet: the machine's other core is free);
+        // the first damaged picture is the first half's if it has one.
+        const uint64_t end = std::min(n, count_);
+        if (end <= 1) return;
+        const uint64_t mid = 1 + (end - 1) / 2;
+        std::exception_ptr later;
+        std::atomic<bool> stop{false};  // the first half failed: the second's answer is not needed
+        std::thread second;
+        if (mid < end) second = std::thread([&] { later = check_range(mid, end, &stop); });
+        std::exception_ptr first = check_range(1, mid, nullptr);
+        stop = bool(first);
+        if (second.joinable()) second.join();
+        if (first) std::rethrow_exception(first);
+        if (later) std::rethrow_exception(later);
     }
 
 private:
+    // The first failure among frames [from, to), or none; gives up once *stop is set.
+    std::exception_ptr check_range(uint64_t from, uint64_t to, const std::atomic<bool>* stop) const {
+        for (uint64_t i = from; i < to && !(stop && *stop); ++i) {
+            try {
+                imaging::check_picture(files_[i]);
+            } catch (const imaging::image_error& e) {
+                return std::make_exception_ptr(
+                    frame_source_error(what_ + ": frame " + std::to_string(i) + ": " + e.what()));
+            } catch (...) {
+                return std::current_exception();
+            }
+        }
+        return nullptr;
+    }
+
     std::vector<std::string> files_;
     std::string what_;
     uint64_t count_;
+    cv::Mat first_;  // frame 0 until it is asked for
+    picture_buffers buffers_;
 };
 
 class video_source : public frame_source {
@@ -140,7 +194,8 @@ std::unique_ptr<frame_source> make_sequence_source(const std::string& pattern, u
     std::vector<std::string> files;
     for (long i = first; fs::exists(numbered(pattern, i)); ++i) files.push_back(numbered(pattern, i));
     if (files.empty()) throw frame_source_error(pattern + ": no picture numbered 0 or 1 (empty sequence)");
-    return std::make_unique<file_list_source>(std::move(files), "sequence " + pattern, max_frames);
+    return std::make_unique<read_ahead_source>(
+        std::make_unique<file_list_source>(std::move(files), "sequence " + pattern, max_frames));
 }
 
 std::unique_ptr<frame_source> make_folder_source(const std::string& dir, uint64_t max_frames) {
@@ -152,11 +207,12 @@ std::unique_ptr<frame_source> make_folder_source(const std::string& dir, uint64_
     if (ec) throw frame_source_error(dir + ": folder cannot be read (" + ec.message() + ")");
     if (files.empty()) throw frame_source_error(dir + ": empty folder (no picture files in it)");
     std::sort(files.begin(), files.end());
-    return std::make_unique<file_list_source>(std::move(files), "folder " + dir, max_frames);
+    return std::make_unique<read_ahead_source>(
+        std::make_unique<file_list_source>(std::move(files), "folder " + dir, max_frames));
 }
 
 std::unique_ptr<frame_source> make_video_source(const std::string& path, uint64_t max_frames) {
-    return std::make_unique<video_source>(path, max_frames);
+    return std::make_unique<read_ahead_source>(std::make_unique<video_source>(path, max_frames));
 }
 
 std::unique_ptr<frame_source> open_frame_source(const std::string& spec, uint64_t max_frames) {
