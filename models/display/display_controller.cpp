@@ -1,6 +1,7 @@
 #include "display_controller.h"
 #include "hvp/hw/display_regs.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace hvp {
@@ -86,7 +87,7 @@ bool display_controller::read_row(uint32_t y, uint32_t width, harris::image555& 
         }
     }
     for (uint32_t x = 0; x < width; ++x) dst[x] &= 0x7FFF;  // bit 15 is not a colour bit
-    if (delay > sc_core::SC_ZERO_TIME) wait(delay);
+    read_done_ = sc_core::sc_time_stamp() + delay;
     return true;
 }
 
@@ -109,11 +110,13 @@ void display_controller::run() {
         harris::image555& img = img_;
         bool ok = true;
         scanning_ = true;
+        read_done_ = sc_core::SC_ZERO_TIME;
         for (uint32_t y = 0; y < h && ok; ++y) {
-            const sc_core::sc_time t = t0 + pixel_time(y * h_total, khz);
+            const sc_core::sc_time t = std::max(t0 + pixel_time(y * h_total, khz), read_done_);
             if (t > sc_core::sc_time_stamp()) wait(t - sc_core::sc_time_stamp());
             ok = read_row(y, w, img);
         }
+        if (read_done_ > sc_core::sc_time_stamp()) wait(read_done_ - sc_core::sc_time_stamp());
         if (t_end > sc_core::sc_time_stamp()) wait(t_end - sc_core::sc_time_stamp());
         scanning_ = false;
         ++scans_;

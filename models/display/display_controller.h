@@ -35,6 +35,7 @@ private:
     void run();  // SC_THREAD: one refresh per iteration
     // The mode for the registers, or null after a warning saying which is wrong.
     const display_regs::mode* check_config();
+    // Reads row y into img; sets read_done_ (the read's data is in then) instead of waiting.
     bool read_row(uint32_t y, uint32_t width, harris::image555& img);
     void write_present();
 
@@ -43,6 +44,11 @@ private:
     bool pending_ = false, presenting_ = false, scanning_ = false;
     uint64_t scans_ = 0, presented_ = 0;
     harris::image555 img_;
+    // When the last row read's data is all in (read_row does not wait for it): the scan
+    // waits once a row, for that and the next row's time together, so that the display
+    // adds no timed wake-up of its own between rows (each one would make the MIG hold a
+    // far-ahead initiator back for nothing: docs/memory.md).
+    sc_core::sc_time read_done_;
     sc_core::sc_event wake_ev_;
 
     // Registers (display_regs.h). STATUS stores its sticky bits; a read adds the live
