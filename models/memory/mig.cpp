@@ -70,7 +70,8 @@ void mig::keep_time_order(sc_core::sc_time& delay) {
     // When nothing else in the simulation is due before then, no other initiator can issue
     // an earlier access: serve at once. (A method cannot wait; it is served in call order.)
     if (sc_core::sc_time_to_pending_activity() > hold) return;
-    if (sc_core::sc_get_current_process_handle().proc_kind() != sc_core::SC_THREAD_PROC_) return;
+    const sc_core::sc_process_b* caller = sc_core::sc_get_current_process_b();  // no handle to count
+    if (!caller || caller->proc_kind() != sc_core::SC_THREAD_PROC_) return;
     sc_core::wait(hold);
     ++stats_.syncs;
     delay = at - sc_core::sc_time_stamp();
