@@ -20,16 +20,19 @@ namespace dsp = hvp::display_regs;
 
 namespace {
 
-// A plain memory that records when each read came, standing in for DDR2 at 0.
+// A plain memory that records when each read came, standing in for DDR2 at 0; a read's
+// data is in `read_delay` after the call.
 struct test_memory : sc_module {
     tlm_utils::simple_target_socket<test_memory> socket{"socket"};
     std::vector<uint8_t> bytes;
     std::vector<std::pair<uint64_t, sc_time>> reads;
+    sc_time read_delay = SC_ZERO_TIME;
     test_memory(sc_module_name n, std::size_t size) : sc_module(n), bytes(size) {
         socket.register_b_transport(this, &test_memory::b_transport);
     }
-    void b_transport(tlm::tlm_generic_payload& tx, sc_time&) {
+    void b_transport(tlm::tlm_generic_payload& tx, sc_time& delay) {
         const uint64_t a = tx.get_address(), len = tx.get_data_length();
+        if (tx.is_read()) delay += read_delay;
         if (a + len > bytes.size()) return tx.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
         if (tx.is_read()) {
             reads.emplace_back(a, sc_time_stamp());
@@ -289,6 +292,35 @@ TEST(display, without_refresh_always_it_scans_only_for_a_present) {
         EXPECT_EQ(b.display.scans(), 1u);
         EXPECT_EQ(b.encoder.frames_emitted(), 1u);
     });
+}
+
+// A row is read at its row time (800 pixel clocks a row), or when the previous row's data is
+// in if that is later; the refresh ends when the last row's data is in, even after its
+// 525 lines.
+void check_row_times(sc_time read_delay) {
+    bench b("b", false);
+    b.ddr.read_delay = read_delay;
+    hvp::testing::run([&] {
+        b.init_encoder();
+        b.port.write(dsp::CTRL, dsp::CTRL_ENABLE);
+        b.port.write(dsp::PRESENT, 0);
+        while (b.ddr.reads.empty()) wait(sc_time(1, SC_NS));
+        const sc_time t0 = b.ddr.reads[0].second;
+        const sc_time row = std::max(pixel * 800.0, read_delay);
+        const sc_time end = t0 + std::max(refresh, read_delay * 480.0);
+        wait(end - sc_time(1, SC_NS) - sc_time_stamp());
+        EXPECT_EQ(b.display.scans(), 0u);
+        wait(sc_time(2, SC_NS));
+        EXPECT_EQ(b.display.scans(), 1u);
+        ASSERT_EQ(b.ddr.reads.size(), 480u);
+        for (unsigned y = 0; y < 480; ++y) ASSERT_EQ(b.ddr.reads[y].second, t0 + row * double(y)) << "row " << y;
+    });
+}
+
+TEST(display, each_row_is_read_at_its_time_when_reads_are_quick) { check_row_times(sc_time(1, SC_US)); }
+
+TEST(display, each_row_waits_for_the_previous_read_when_reads_are_slower_than_a_row) {
+    check_row_times(sc_time(40, SC_US));
 }
 
 }  // namespace
