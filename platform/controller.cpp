@@ -28,9 +28,8 @@ void controller::thread() {
 }
 
 void controller::access(tlm::tlm_command cmd, uint32_t addr, void* data, uint32_t len) {
-    tlm::tlm_generic_payload tx;
+    tlm::tlm_generic_payload& tx = payload_.plain(cmd, addr, data, len);
     sc_time delay = clock_;  // the controller's own clock to issue the access
-    set_plain_payload(tx, cmd, addr, data, len);
     bus->b_transport(tx, delay);
     ++accesses_;
     if (uint64_t(addr) - board::ddr2.base < board::ddr2.size) ddr2_bytes_ += len;

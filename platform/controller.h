@@ -7,6 +7,7 @@
 
 #include "hvp/hal/hal.h"
 #include "hvp/hw/memory_map.h"
+#include "payload.h"
 
 #include <systemc>
 #include <tlm>
@@ -67,6 +68,7 @@ private:
     bool finished_ = false;
     std::string failure_;
     uint64_t accesses_ = 0, ddr2_bytes_ = 0;
+    thread_payload payload_;  // every access of the program's
     std::function<void(fw::hal::level, const std::string&)> log_;
     std::function<void(const std::string&, bool)> step_;
     struct named_region {

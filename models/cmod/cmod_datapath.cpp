@@ -12,6 +12,27 @@
 using namespace sc_core;
 
 namespace hvp {
+namespace {
+
+// A camera row's 16-bit words, bytes in the order the sensor sent them, as 15-bit pixels.
+// The BR and the pixel buffer never overlap (restrict): the loops then run in vector registers.
+void take_pixels(const uint8_t* __restrict src, uint16_t* __restrict px, std::size_t n, bool lsb_first) {
+    if (lsb_first) {
+        for (std::size_t x = 0; x < n; ++x) {
+            uint16_t v;
+            std::memcpy(&v, src + 2 * x, 2);
+            px[x] = v & 0x7FFF;
+        }
+    } else {
+        for (std::size_t x = 0; x < n; ++x) {
+            uint16_t v;
+            std::memcpy(&v, src + 2 * x, 2);
+            px[x] = uint16_t(__builtin_bswap16(v)) & 0x7FFF;
+        }
+    }
+}
+
+}  // namespace
 
 cmod_datapath::cmod_datapath(sc_module_name name, sc_time clock_period)
     : register_device(name, clock_period), mem("mem") {
@@ -123,14 +144,11 @@ void cmod_datapath::on_row(unsigned camera, unsigned br, const camera_driver::ro
     row_ev_.notify(SC_ZERO_TIME);
 }
 
-bool cmod_datapath::move(tlm::tlm_command cmd, uint64_t addr, uint8_t* data, uint32_t len, sc_time& t, bool in_place) {
-    tlm::tlm_generic_payload tx;
-    direct_data moved;
-    set_plain_payload(tx, cmd, addr, data, len);
-    if (in_place) tx.set_extension(&moved);
+bool cmod_datapath::move(thread_payload& p, tlm::tlm_command cmd, uint64_t addr, uint8_t* data, uint32_t len,
+                         sc_time& t, bool in_place) {
+    tlm::tlm_generic_payload& tx = p.plain(cmd, addr, data, len, in_place);
     sc_time delay = t - sc_time_stamp();
     mem->b_transport(tx, delay);
-    if (in_place) tx.clear_extension(&moved);
     t = sc_time_stamp() + delay;
     if (tx.is_response_ok()) return true;
     std::ostringstream m;
@@ -190,12 +208,7 @@ void cmod_datapath::capture_thread() {
         // while the packed row streams into DDR2.
         const uint8_t* src = cam.row_data(pr.br);
         px.resize(width_);
-        const bool lsb_first = ctrl_ & CTRL_LSB_FIRST;
-        for (uint32_t x = 0; x < width_; ++x) {  // the bytes in the order the sensor sent them
-            uint16_t v;
-            std::memcpy(&v, src + 2 * x, 2);
-            px[x] = uint16_t(lsb_first ? v : __builtin_bswap16(v)) & 0x7FFF;
-        }
+        take_pixels(src, px.data(), width_, ctrl_ & CTRL_LSB_FIRST);
         const auto l = layout::layout_for(width_);
         const uint64_t addr = uint64_t(base_[c]) + uint64_t(pr.info.row) * stride_ + l.raw_offset;
         // Packed straight into the DDR2 row when DMI allows, the write then timed only.
@@ -207,7 +220,7 @@ void cmod_datapath::capture_thread() {
         }
         layout::pack_raw(px.data(), width_, out);
         sc_time t = sc_time_stamp() + clock_cycles(cam.br(pr.br).port_clocks(block_ram::port_b_id, width_ * 2, true));
-        const bool ok = move(tlm::TLM_WRITE_COMMAND, addr, out, l.raw_bytes, t, in_place);
+        const bool ok = move(capture_tx_, tlm::TLM_WRITE_COMMAND, addr, out, l.raw_bytes, t, in_place);
         if (!ok) {
             wait(t - sc_time_stamp());
             cam.release(pr.br);
@@ -252,13 +265,13 @@ void cmod_datapath::blit_thread() {
             const uint64_t dst = uint64_t(blit_dst_) + uint64_t(r) * dst_stride;
             uint8_t* in = dmi_.find(mem, tlm::TLM_READ_COMMAND, src, l.raw_bytes);
             uint8_t* out = dmi_.find(mem, tlm::TLM_WRITE_COMMAND, dst, width_ * 2);
-            ok = move(tlm::TLM_READ_COMMAND, src, in ? in : raw.data(), l.raw_bytes, t, in != nullptr);
+            ok = move(blit_tx_, tlm::TLM_READ_COMMAND, src, in ? in : raw.data(), l.raw_bytes, t, in != nullptr);
             if (!ok) break;
             // The frame buffer holds 16-bit little-endian words: on this (little-endian)
             // host the unpacked pixels are those bytes already.
             uint8_t* fb = out ? out : reinterpret_cast<uint8_t*>(px.data());
             layout::unpack_raw(in ? in : raw.data(), width_, reinterpret_cast<uint16_t*>(fb));
-            ok = move(tlm::TLM_WRITE_COMMAND, dst, fb, width_ * 2, t, out != nullptr);
+            ok = move(blit_tx_, tlm::TLM_WRITE_COMMAND, dst, fb, width_ * 2, t, out != nullptr);
             if (ok) blit_bytes_ += l.raw_bytes + width_ * 2;
         }
         wait(t - sc_time_stamp());

@@ -10,6 +10,7 @@
 #include "camera_driver.h"
 #include "direct_data.h"
 #include "hvp/hw/cmod_regs.h"
+#include "payload.h"
 #include "register_device.h"
 
 #include <tlm_utils/simple_initiator_socket.h>
@@ -59,15 +60,17 @@ private:
     void capture_thread();
     void blit_thread();
     // `in_place`: data is the DDR2's own bytes (direct_data.h), timed but not copied.
-    bool move(tlm::tlm_command cmd, uint64_t addr, uint8_t* data, uint32_t len, sc_core::sc_time& t,
+    // `p`: the calling thread's payload.
+    bool move(thread_payload& p, tlm::tlm_command cmd, uint64_t addr, uint8_t* data, uint32_t len, sc_core::sc_time& t,
               bool in_place = false);
     void invalidate_dmi(sc_dt::uint64 start, sc_dt::uint64 end) { dmi_.invalidate(start, end); }
     void error(const std::string& why);
 
     camera_driver* cams_[2] = {nullptr, nullptr};
     std::deque<pending_row> rows_;
-    dmi_cache dmi_;                 // DDR2 rows packed and unpacked in place
-    std::deque<row_write> writes_;  // issued, in order
+    dmi_cache dmi_;                        // DDR2 rows packed and unpacked in place
+    thread_payload capture_tx_, blit_tx_;  // each thread's transfers
+    std::deque<row_write> writes_;         // issued, in order
     sc_core::sc_time last_done_;
     uint64_t images_taken_[2] = {0, 0};
     bool done_pending_ = false;  // the last row is issued; DONE_CAPTURE when its write is over

@@ -16,8 +16,10 @@
 namespace hvp {
 
 struct paced_transfer : tlm::tlm_extension<paced_transfer> {
-    unsigned burst_bytes = 32;            // the granule that ready[] counts
-    std::vector<sc_core::sc_time> ready;  // per burst; missing entries: ready at once
+    unsigned burst_bytes = 32;  // the granule that ready[] counts
+    // Per burst; missing entries: ready at once. Empty: the transfer is not paced (an
+    // initiator may leave the extension attached between transfers, payload.h).
+    std::vector<sc_core::sc_time> ready;
 
     tlm::tlm_extension_base* clone() const override { return new paced_transfer(*this); }
     void copy_from(const tlm::tlm_extension_base& other) override { *this = static_cast<const paced_transfer&>(other); }

@@ -1,17 +1,31 @@
 #include "display_controller.h"
 #include "hvp/hw/display_regs.h"
 
+#include <cstring>
 #include <sstream>
 
 namespace hvp {
 
 using namespace display_regs;
 
+namespace {
+// A frame-buffer row's words without bit 15 (not a colour bit). The DDR2 page and the frame
+// never overlap (restrict): the loop then runs in vector registers.
+void colour_bits(const uint8_t* __restrict src, harris::rgb555* __restrict dst, std::size_t n) {
+    for (std::size_t x = 0; x < n; ++x) {
+        uint16_t v;
+        std::memcpy(&v, src + 2 * x, 2);
+        dst[x] = v & 0x7FFF;
+    }
+}
+}  // namespace
+
 display_controller::display_controller(sc_core::sc_module_name name, ch7301c& encoder, sc_core::sc_time clock_period,
                                        bool refresh_always)
     : register_device(name, clock_period), bus("bus"), encoder_(encoder), refresh_always_(refresh_always) {
     set_msg_type("display_controller");
     irq_from(status_, STATUS_STICKY, ctrl_, CTRL_IRQ_EN);
+    bus.register_invalidate_direct_mem_ptr(this, &display_controller::invalidate_dmi);
     SC_HAS_PROCESS(display_controller);
     SC_THREAD(run);
 }
@@ -58,34 +72,34 @@ const mode* display_controller::check_config() {
     return nullptr;
 }
 
-bool display_controller::read_row(uint32_t y, uint32_t width, harris::image555& img) {
+bool display_controller::read_row(uint32_t y, uint32_t width, harris::image555& img, bool keep) {
     // The frame buffer's 16-bit little-endian words land straight in the frame's row
     // (the host is little-endian too); bit 15 is then cleared.
     static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "frame-buffer words are read in place");
     harris::rgb555* dst = &img.pixels[std::size_t(y) * width];
     const unsigned bytes = width * 2;
+    const uint64_t addr = uint64_t(fb_) + uint64_t(y) * width * 2;
+    // Through DMI when the row lies in one grant: the read is timed (tagged direct_data) and
+    // the row taken from the DDR2 page after it, at the same simulated time, and only when
+    // this refresh is presented (nothing else looks at the frame). Else copied by the read.
+    const uint8_t* in = dmi_.find(bus, tlm::TLM_READ_COMMAND, addr, bytes);
     sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
-    {
-        // The payload lives only around the call: nothing of it may be pending in a
-        // wait of this never-ending thread.
-        tlm::tlm_generic_payload tx;
-        tx.set_command(tlm::TLM_READ_COMMAND);
-        tx.set_address(uint64_t(fb_) + uint64_t(y) * width * 2);
-        tx.set_data_ptr(reinterpret_cast<uint8_t*>(dst));
-        tx.set_data_length(bytes);
-        tx.set_streaming_width(bytes);
-        tx.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
-        bus->b_transport(tx, delay);
-        if (tx.get_response_status() != tlm::TLM_OK_RESPONSE) {
-            std::ostringstream m;
-            m << name() << ": frame-buffer read of row " << y << " at 0x" << std::hex << tx.get_address()
-              << " failed: " << tx.get_response_string();
-            SC_REPORT_WARNING(msg_type(), m.str().c_str());
-            status_ |= STATUS_BUS_ERR;
-            return false;
-        }
+    tlm::tlm_generic_payload& tx =
+        payload_.plain(tlm::TLM_READ_COMMAND, addr, in ? const_cast<uint8_t*>(in) : reinterpret_cast<uint8_t*>(dst),
+                       bytes, in != nullptr);
+    bus->b_transport(tx, delay);
+    if (tx.get_response_status() != tlm::TLM_OK_RESPONSE) {
+        std::ostringstream m;
+        m << name() << ": frame-buffer read of row " << y << " at 0x" << std::hex << tx.get_address()
+          << " failed: " << tx.get_response_string();
+        SC_REPORT_WARNING(msg_type(), m.str().c_str());
+        status_ |= STATUS_BUS_ERR;
+        return false;
     }
-    for (uint32_t x = 0; x < width; ++x) dst[x] &= 0x7FFF;  // bit 15 is not a colour bit
+    if (in && keep)
+        colour_bits(in, dst, width);
+    else if (!in)
+        for (uint32_t x = 0; x < width; ++x) dst[x] &= 0x7FFF;  // bit 15 is not a colour bit
     if (delay > sc_core::SC_ZERO_TIME) wait(delay);
     return true;
 }
@@ -112,7 +126,7 @@ void display_controller::run() {
         for (uint32_t y = 0; y < h && ok; ++y) {
             const sc_core::sc_time t = t0 + pixel_time(y * h_total, khz);
             if (t > sc_core::sc_time_stamp()) wait(t - sc_core::sc_time_stamp());
-            ok = read_row(y, w, img);
+            ok = read_row(y, w, img, present);
         }
         if (t_end > sc_core::sc_time_stamp()) wait(t_end - sc_core::sc_time_stamp());
         scanning_ = false;

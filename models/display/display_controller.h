@@ -11,6 +11,7 @@
 
 #include "ch7301c.h"
 #include "hvp/hw/display_regs.h"
+#include "payload.h"
 #include "register_device.h"
 
 #include <tlm_utils/simple_initiator_socket.h>
@@ -35,7 +36,10 @@ private:
     void run();  // SC_THREAD: one refresh per iteration
     // The mode for the registers, or null after a warning saying which is wrong.
     const display_regs::mode* check_config();
-    bool read_row(uint32_t y, uint32_t width, harris::image555& img);
+    // Row y of the frame buffer into `img` (`keep` false: timed only, when the frame is not
+    // presented and DMI lets the copy be skipped).
+    bool read_row(uint32_t y, uint32_t width, harris::image555& img, bool keep);
+    void invalidate_dmi(sc_dt::uint64 start, sc_dt::uint64 end) { dmi_.invalidate(start, end); }
     void write_present();
 
     ch7301c& encoder_;
@@ -43,6 +47,8 @@ private:
     bool pending_ = false, presenting_ = false, scanning_ = false;
     uint64_t scans_ = 0, presented_ = 0;
     harris::image555 img_;
+    dmi_cache dmi_;           // the frame buffer's DDR2 rows
+    thread_payload payload_;  // every row read of the thread's
     sc_core::sc_event wake_ev_;
 
     // Registers (display_regs.h). STATUS stores its sticky bits; a read adds the live

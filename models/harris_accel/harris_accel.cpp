@@ -1,8 +1,6 @@
 #include "harris_accel.h"
 #include "direct_data.h"
 #include "hvp/hw/memory_map.h"
-#include "paced_transfer.h"
-#include "payload.h"
 #include "row_scheduler.h"
 
 #include <algorithm>
@@ -127,25 +125,14 @@ uint64_t harris_accel::to_clocks_ceil(const sc_time& t) const {
 
 bool harris_accel::transfer(tlm::tlm_command cmd, uint64_t addr, uint8_t* data, uint32_t len, uint64_t at,
                             uint64_t& done, std::vector<sc_time>* ready, phase_stats& st, bool in_place) {
-    tlm::tlm_generic_payload tx;
-    paced_transfer pacing;
-    direct_data moved;
-    set_plain_payload(tx, cmd, addr, data, len);
-    if (in_place) tx.set_extension(&moved);
-    if (ready) {
-        pacing.ready.swap(*ready);  // lent to the extension for the call, given back below
-        tx.set_extension(&pacing);
-    }
+    tlm::tlm_generic_payload& tx = payload_.plain(cmd, addr, data, len, in_place);
+    if (ready) payload_.pacing().ready.swap(*ready);  // lent to the extension for the call, given back below
     // The phase's clock `at`, from the current simulated time (which a MIG that keeps
     // time order may move during the call).
     const sc_time arrival = phase_t0_ + clock_cycles(at);
     sc_time delay = arrival > sc_time_stamp() ? arrival - sc_time_stamp() : SC_ZERO_TIME;
     mem->b_transport(tx, delay);
-    if (ready) {
-        tx.clear_extension(&pacing);
-        pacing.ready.swap(*ready);
-    }
-    if (in_place) tx.clear_extension(&moved);
+    if (ready) payload_.pacing().ready.swap(*ready);
     ++st.transactions;
     (cmd == tlm::TLM_READ_COMMAND ? st.bytes_read : st.bytes_written) += len;
     if (!tx.is_response_ok()) {

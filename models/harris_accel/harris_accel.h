@@ -19,6 +19,7 @@
 #include "direct_data.h"
 #include "harris/pipeline.h"
 #include "hvp/hw/harris_accel_regs.h"
+#include "payload.h"
 #include "register_device.h"
 #include "row_layout.h"
 #include "row_scheduler.h"
@@ -121,7 +122,8 @@ private:
     } corners_;
     sc_core::sc_event start_ev_;
     job pending_{};
-    dmi_cache dmi_;  // the DDR2 rows, read and written in place
+    dmi_cache dmi_;           // the DDR2 rows, read and written in place
+    thread_payload payload_;  // every transfer of the thread's
     std::unique_ptr<workspace> workspace_;
 
     // Registers (harris_accel_regs.h). CTRL.START is a strobe: write_ctrl() acts on it.

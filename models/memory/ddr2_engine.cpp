@@ -44,6 +44,58 @@ nlohmann::ordered_json ddr2_stats::json() const {
 
 std::string ddr2_stats::to_json() const { return json().dump(); }
 
+namespace {
+
+// Posted BL4 bursts of one paced run (the open row, same direction, no refresh due), with a
+// write-data FIFO of an even number of words past its first fill: the general path's per-word
+// rule, folded. A burst's two words enter one after the other and leave together at its CAS,
+// so both slots of a burst's pair in the ring hold the same exit X; word 0 enters at
+// e0 = max(arrival + 2j, ready, last entry + 1, X), word 1 at e0 + 1 (its own X and the word
+// rate are covered), and the CAS issues at max(cur, ready, e0 + 2) = max(cur, e0 + 2).
+// `ne`, the earliest entry of the next word 0, carries both the word before's entry + 1 and
+// the UI's word rate: arrival + 2j is at most e0 + 2 of the burst before. A ready time is
+// max(at_least, offset + ready[j]); at_least can only bind the run's first burst (every later
+// CAS and entry is past the first's), so the caller folds it into cur and ne.
+struct bl4_run {
+    uint64_t cur;  // the end of the last burst slot: the earliest next CAS
+    uint64_t ne;   // the earliest entry of the next burst's first word
+    size_t slot;   // ring slot of that word (even)
+};
+
+// Bursts j, j + 1, ... (at most n_max) of the transfer; stops before a burst whose CAS would
+// not come before `due` (a refresh first). Returns the bursts issued; `s` is updated.
+__attribute__((noinline)) uint64_t bl4_posted_run(bl4_run& s, const uint64_t* ready, uint64_t count, uint64_t offset,
+                                                  uint64_t j, uint64_t n_max, uint64_t due, uint64_t* ring,
+                                                  size_t depth) {
+    uint64_t cur = s.cur, ne = s.ne;
+    size_t slot = s.slot;
+    uint64_t k = 0;
+    const uint64_t paced = j < count ? std::min(n_max, count - j) : 0;
+    const uint64_t* const rd = ready + j;
+    auto burst = [&](uint64_t at) {
+        const uint64_t e0 = std::max(std::max(at, ne), ring[slot]);
+        ne = e0 + 2;
+        const uint64_t c = std::max(cur, ne);
+        ring[slot] = c;
+        ring[slot + 1] = c;
+        slot = slot + 2 == depth ? 0 : slot + 2;
+        cur = c + 2;
+    };
+    for (; k < paced; ++k) {
+        const uint64_t at = offset + rd[k];
+        if (std::max(cur, at) >= due) break;
+        burst(at);
+    }
+    if (k == paced)  // past the ready times: offered at once
+        for (; k < n_max && cur < due; ++k) burst(0);
+    s.cur = cur;
+    s.ne = ne;
+    s.slot = slot;
+    return k;
+}
+
+}  // namespace
+
 ddr2_engine::ddr2_engine(const ddr2_clocks& clocks, ddr2_policy policy, uint64_t origin)
     : c_(clocks), policy_(policy), free_at_(origin), busy_until_(origin), next_refresh_(origin + clocks.trefi) {
     if (policy_.max_open_rows == 0) policy_.max_open_rows = 1;
@@ -179,24 +231,26 @@ ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t le
             size_t slot = wdf_slot_;
             uint64_t* const ring = wdf_exit_.data();
             uint64_t blk = block;
-            if (posted && words_per_burst == 2 && g >= depth) {
-                // BL4, the FIFO past its first fill: the same per-word rule, unrolled. Word 0
-                // waits for the UI's word rate, its data, the word before and its slot's last
-                // exit; word 1 only for word 0 and its own slot (word 0 already covers the rest).
-                for (; blk <= end; ++blk, ++j) {
-                    const uint64_t ready = j < pace.count ? std::max(pace.at_least, pace.offset + pace.ready[j]) : 0;
-                    uint64_t c = std::max(cur, ready);
-                    if (due <= c) break;  // a refresh first: the general path
-                    const size_t s1 = slot + 1 == depth ? 0 : slot + 1;
-                    const uint64_t e0 = std::max(std::max(arrival + 2 * j, ready), std::max(le + 1, ring[slot]));
-                    le = std::max(e0 + 1, ring[s1]);
-                    c = std::max(c, le + 1);
-                    ring[slot] = c;
-                    ring[s1] = c;
-                    slot = s1 + 1 == depth ? 0 : s1 + 1;
-                    g += 2;
-                    if (j == 0) r.first_cas = c;
-                    cur = c + half;
+            if (posted && words_per_burst == 2 && half == 2 && depth % 2 == 0 && slot % 2 == 0 && g >= depth) {
+                // BL4, an even FIFO past its first fill (the platform's case): bl4_posted_run.
+                bl4_run run{cur, std::max(le + 1, arrival + 2 * j), slot};
+                if (j < pace.count) {  // at_least binds the run's first burst only (see bl4_run)
+                    run.ne = std::max(run.ne, pace.at_least);
+                    run.cur = std::max(run.cur, pace.at_least);
+                }
+                const uint64_t first_ready = j < pace.count ? pace.offset + pace.ready[j] : 0;
+                const uint64_t first_exit = ring[slot], cur0 = run.cur, ne0 = run.ne;
+                const uint64_t n =
+                    bl4_posted_run(run, pace.ready, pace.count, pace.offset, j, end - blk + 1, due, ring, depth);
+                if (n) {
+                    // The first burst's CAS, from what it saw (the run may have refilled its slot).
+                    if (j == 0) r.first_cas = std::max(cur0, std::max(std::max(first_ready, ne0), first_exit) + 2);
+                    blk += n;
+                    j += n;
+                    cur = run.cur;
+                    le = run.ne - 1;
+                    g += 2 * n;
+                    slot = run.slot;
                 }
             } else {
                 // The general case (BL8, not posted, the FIFO's first fill): enter() and leave(), inline.
@@ -350,9 +404,24 @@ ddr2_engine::result ddr2_engine::transfer(bool write, uint64_t addr, uint64_t le
                 if (m + half + n - 1 <= chain + depth) {
                     const uint64_t t0 = n > depth ? n - depth : 0;  // only the last `depth` exits matter
                     size_t slot = (wdf_slot_ + t0) % depth;
-                    for (uint64_t t = t0; t < n; ++t) {
-                        wdf_exit_[slot] = c2 + half * (t / words_per_burst);
-                        if (++slot == depth) slot = 0;
+                    // Word t leaves with its burst, t / words_per_burst (counted, not divided).
+                    uint64_t exit = c2 + half * (t0 / words_per_burst), w = t0 % words_per_burst;
+                    uint64_t* const ring = wdf_exit_.data();
+                    if (words_per_burst == 2 && w == 0 && slot % 2 == 0 && depth % 2 == 0) {
+                        for (uint64_t t = t0; t < n; t += 2, exit += half) {  // a burst's pair at once
+                            ring[slot] = exit;
+                            ring[slot + 1] = exit;
+                            slot = slot + 2 == depth ? 0 : slot + 2;
+                        }
+                    } else {
+                        for (uint64_t t = t0; t < n; ++t) {
+                            ring[slot] = exit;
+                            if (++slot == depth) slot = 0;
+                            if (++w == words_per_burst) {
+                                w = 0;
+                                exit += half;
+                            }
+                        }
                     }
                     wdf_words_ += n;
                     wdf_slot_ = (wdf_slot_ + n) % depth;

@@ -43,7 +43,7 @@ struct test_memory : sc_core::sc_module {
             ++writes;
             hvp::paced_transfer* pace = nullptr;
             tx.get_extension(pace);
-            if (pace) ++paced_writes;
+            if (pace && !pace->ready.empty()) ++paced_writes;  // an empty one paces nothing (paced_transfer.h)
             for (uint64_t off = 0, k = 0; off < len; off += 32, ++k) {
                 if (pace && k < pace->ready.size()) t = std::max(t, arrive + pace->ready[k]);
                 t += clock * double(std::min<uint64_t>(32, len - off) * write_clocks_per_byte);
