@@ -4,6 +4,7 @@
 #include "imaging/rgb555.h"
 
 #include <cstdio>
+#include <utility>
 
 namespace hvp {
 
@@ -110,12 +111,17 @@ const cv::Mat& ch7301c::last_frame() const {
 }
 
 bool ch7301c::present(const harris::image555& picture, uint32_t pixel_clock_hz, uint32_t tag) {
+    harris::image555 copy = picture;
+    return present_swap(copy, pixel_clock_hz, tag);
+}
+
+bool ch7301c::present_swap(harris::image555& picture, uint32_t pixel_clock_hz, uint32_t tag) {
     const std::string problem = config_problem(pixel_clock_hz);
     if (!problem.empty()) {
         SC_REPORT_WARNING(msg, (std::string(name()) + ": no DVI output: " + problem).c_str());
         return false;
     }
-    shown_ = picture;
+    std::swap(shown_, picture);
     bgr_made_ = false;
     if (on_frame_) on_frame_(frame{emitted_, tag, shown_});
     ++emitted_;

@@ -51,6 +51,10 @@ public:
     // A presented frame from the display controller (RGB555 as the controller's
     // 12-bit data path widens it: c5 << 3 | c5 >> 2). False, with the warning, if refused.
     bool present(const harris::image555& picture, uint32_t pixel_clock_hz, uint32_t tag);
+    // The same, taking the picture's pixels instead of copying them (a frame is 600 KB): when
+    // the frame is emitted, `picture` is given the encoder's previous frame buffer back, its
+    // contents and size unspecified (the display controller rewrites every row anyway).
+    bool present_swap(harris::image555& picture, uint32_t pixel_clock_hz, uint32_t tag);
 
     void on_frame(frame_fn fn) { on_frame_ = std::move(fn); }
     uint64_t frames_emitted() const { return emitted_; }

@@ -133,7 +133,7 @@ void display_controller::run() {
         ++scans_;
         if (present) {
             presenting_ = false;
-            if (ok && encoder_.present(img, pixel_hz, tag)) {
+            if (ok && encoder_.present_swap(img, pixel_hz, tag)) {
                 ++presented_;
                 status_ |= STATUS_PRESENTED;
             } else {

@@ -315,39 +315,29 @@ struct harris_accel::shared_phase final : row_mover {
     // The stages' overflow counts go on from phase to phase: this phase's are the growth.
     uint64_t overflow() const { return sogp.overflow().total() + cms.overflow().total() - overflow_before; }
 
-    // The row lands in its slot's BRs as the transfer delivers it: the BRs' words (the
-    // 15-bit fields, or the two halves of a CM) and the planes the CM and NMS modules
-    // read in place are unpacked from the DDR2 row (DMI) or from the payload's buffer.
-    // The slot's previous row was fed long before (slots = window + 1).
+    // The row lands in its slot's BRs as the transfer delivers it, unpacked from the DDR2 row
+    // (DMI) or from the payload's buffer: the SOGP module reads its BR's 16-bit words, the CM
+    // and NMS modules the unpacked planes in place. Those planes are what their BRs' words
+    // (a 15-bit field in each, or the two halves of a CM) would hold; the words themselves
+    // are not written, as nothing reads them (the feeding BRs have no bus port), which saves
+    // three narrowing passes a CM row and two a NMS row. The slot's previous row was fed
+    // long before (slots = window + 1).
     bool read_row(uint32_t i, uint64_t at, uint64_t& done) override {
         const uint64_t addr = row_addr(i) + sh.in_offset;
         uint8_t* in = acc.direct(tlm::TLM_READ_COMMAND, addr, sh.in_bytes);
         const bool in_place = in != nullptr;
         if (!in_place) in = slot_data[i % slots].data();
         if (!acc.transfer(tlm::TLM_READ_COMMAND, addr, in, sh.in_bytes, at, done, nullptr, st, in_place)) return false;
-        const unsigned first = (i % slots) * sh.brs_per_row;
-        auto br_words = [&](unsigned k) { return reinterpret_cast<uint16_t*>(acc.feeding_[first + k]->data()); };
         switch (j.phase) {
-        case accel_regs::PHASE_SOGP: layout::unpack_raw(in, w, br_words(0)); break;
+        case accel_regs::PHASE_SOGP:
+            layout::unpack_raw(in, w, reinterpret_cast<uint16_t*>(acc.feeding_[(i % slots) * sh.brs_per_row]->data()));
+            break;
         case accel_regs::PHASE_CM: {
             auto& pl = slot_planes[i % slots];
             layout::unpack_sogp(in, w, pl[0].data(), pl[1].data(), pl[2].data());
-            for (unsigned k = 0; k < 3; ++k) {  // a 15-bit field in each BR
-                uint16_t* br = br_words(k);
-                const int32_t* v = pl[k].data();
-                for (uint32_t x = 0; x < w; ++x) br[x] = uint16_t(v[x]);
-            }
             break;
         }
-        default: {
-            uint32_t* cm = slot_cm[i % slots].data();
-            layout::unpack_cm(in, w, cm);
-            uint16_t *lo = br_words(0), *hi = br_words(1);
-            for (uint32_t x = 0; x < w; ++x) {
-                lo[x] = uint16_t(cm[x]);
-                hi[x] = uint16_t(cm[x] >> 16);
-            }
-        }
+        default: layout::unpack_cm(in, w, slot_cm[i % slots].data());
         }
         return true;
     }
