@@ -23,25 +23,48 @@ void controller::thread() {
     } catch (const fw::fw_error& e) {
         failure_ = e.text;
     }
+    sync();
     finished_ = true;
     sc_stop();
 }
 
 void controller::access(tlm::tlm_command cmd, uint32_t addr, void* data, uint32_t len) {
+    // DDR2 accesses may run ahead of simulated time (see ahead_); anything else is issued at
+    // the program's own time, as is every access at --log-level debug (its lines carry the time).
+    const bool debug = sc_core::sc_report_handler::get_verbosity_level() >= SC_DEBUG;
+    const bool memory = uint64_t(addr) - board::ddr2.base < board::ddr2.size && !debug;
+    if (!memory) sync();
     tlm::tlm_generic_payload& tx = payload_.plain(cmd, addr, data, len);
-    sc_time delay = clock_;  // the controller's own clock to issue the access
+    sc_time delay = ahead_ + clock_;  // the controller's own clock to issue the access
     bus->b_transport(tx, delay);
     ++accesses_;
     if (uint64_t(addr) - board::ddr2.base < board::ddr2.size) ddr2_bytes_ += len;
-    wait(delay);
+    // The program goes on when the access is done. When no other process has anything to do
+    // until after then, no one can see the controller reach that time: the next DDR2 access
+    // is issued from here, `delay` ahead (the MIG times it from sc_time_stamp() + delay, as
+    // it would from the later time, and serves it at once), and the wait is left for later.
+    if (memory && sc_core::sc_time_to_pending_activity() > delay) {
+        ahead_ = delay;
+    } else {
+        ahead_ = SC_ZERO_TIME;
+        wait(delay);
+    }
     // At --log-level debug only: the check is all it costs otherwise.
-    if (sc_core::sc_report_handler::get_verbosity_level() >= SC_DEBUG) log_access(cmd, addr, data, len, tx);
+    if (debug) log_access(cmd, addr, data, len, tx);
     if (!tx.is_response_ok()) {
+        sync();
         std::ostringstream m;
         m << "bus " << (cmd == tlm::TLM_READ_COMMAND ? "read" : "write") << " of " << len << " bytes at 0x" << std::hex
           << addr << " failed: " << tx.get_response_string();
         throw fw::fw_error(m.str());
     }
+}
+
+void controller::sync() {
+    if (ahead_ == SC_ZERO_TIME) return;
+    const sc_time t = ahead_;
+    ahead_ = SC_ZERO_TIME;
+    wait(t);
 }
 
 std::string controller::describe_address(uint32_t addr) {
@@ -105,6 +128,7 @@ void controller::write_block(uint32_t addr, const void* src, uint32_t len) {
 }
 
 bool controller::wait_irq(unsigned line, uint64_t timeout_us) {
+    sync();
     if (line >= board::IRQ_COUNT)
         throw fw::fw_error("wait on interrupt line " + std::to_string(line) + ", which does not exist");
     if (irq[line].read()) return true;
@@ -113,6 +137,7 @@ bool controller::wait_irq(unsigned line, uint64_t timeout_us) {
 }
 
 uint32_t controller::wait_irqs(uint32_t lines, uint64_t timeout_us) {
+    sync();
     if (lines == 0 || (lines >> board::IRQ_COUNT))
         throw fw::fw_error("wait on the interrupt lines of mask " + std::to_string(lines) +
                            ", which names no line or one that does not exist");
@@ -130,9 +155,13 @@ uint32_t controller::wait_irqs(uint32_t lines, uint64_t timeout_us) {
     return high();
 }
 
-uint64_t controller::now_ns() { return uint64_t(sc_time_stamp().to_seconds() * 1e9); }
+uint64_t controller::now_ns() {
+    sync();
+    return uint64_t(sc_time_stamp().to_seconds() * 1e9);
+}
 
 void controller::log(level l, const std::string& msg) {
+    sync();
     if (log_) return log_(l, msg);
     // As the models' messages: the instance name first.
     const std::string m = std::string(name()) + ": firmware: " + msg;

@@ -2,7 +2,11 @@
 // lines, whose thread runs the firmware program. Each HAL call is a bus
 // transaction (b_transport, then the thread waits out its delay) or a wait on an
 // interrupt line, so the firmware spends simulated time the way code on the FPGA's
-// controller would.
+// controller would. A run of DDR2 accesses (the marks drawn on a frame) is issued without
+// a wait each while no other process has anything to do before the access is done: the
+// thread then runs ahead of sc_time_stamp() (the next access carries the difference in
+// its delay) and waits the time out before anything else others could see (sync()); the
+// accesses' times, and what the MIG makes of them, are those of a wait after each.
 #pragma once
 
 #include "hvp/hal/hal.h"
@@ -60,8 +64,12 @@ private:
     uint64_t now_ns() override;
     void log(level l, const std::string& msg) override;
     void step(const std::string& name, bool begin) override {
+        sync();
         if (step_) step_(name, begin);
     }
+    // Waits out the time the program's DDR2 accesses ran ahead (ahead_), before anything that
+    // others could see: a register or BR access, an interrupt wait, the time, a message, a step.
+    void sync();
 
     sc_core::sc_time clock_;
     program program_;
@@ -69,6 +77,9 @@ private:
     std::string failure_;
     uint64_t accesses_ = 0, ddr2_bytes_ = 0;
     thread_payload payload_;  // every access of the program's
+    // How far the program's time is past sc_time_stamp(): DDR2 accesses issued while no other
+    // process had anything to do before they were done (access()); zero after any sync().
+    sc_core::sc_time ahead_ = sc_core::SC_ZERO_TIME;
     std::function<void(fw::hal::level, const std::string&)> log_;
     std::function<void(const std::string&, bool)> step_;
     struct named_region {
