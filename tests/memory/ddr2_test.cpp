@@ -357,7 +357,7 @@ std::string engine_state(const hvp::ddr2_engine& e) {
 // per-burst path: ready spacings wider and tighter than the bus (the platform's 5.7 and 8
 // clocks among them), unsorted ready times, rows crossed, refreshes met, reads and writes
 // interleaved, posted and not, a write FIFO that back-pressures, unaligned addresses and
-// granules other than the burst (which must fall back).
+// granules other than the burst (which must fall back), offsets and floors (at_least).
 void compare_paced_runs(unsigned seed, uint64_t tck_ps, unsigned fifo_words, unsigned transfers, unsigned bl = 4) {
     const auto clocks = hvp::ddr2_clocks::derive(hvp::default_ddr2_grade(), tck_ps, bl);
     const uint64_t bb = bl * 8;
@@ -367,7 +367,7 @@ void compare_paced_runs(unsigned seed, uint64_t tck_ps, unsigned fifo_words, uns
     slow.set_paced_runs(false);
     std::mt19937_64 rng(seed);
     std::vector<uint64_t> ready;
-    uint64_t t = 0;
+    uint64_t t = 0, next = 0;
     for (unsigned i = 0; i < transfers; ++i) {
         const bool write = rng() % 3 != 0, posted = rng() % 5 != 0;
         const bool aligned = rng() % 8 != 0;
@@ -375,7 +375,9 @@ void compare_paced_runs(unsigned seed, uint64_t tck_ps, unsigned fifo_words, uns
         uint64_t len = bursts * bb - (rng() % 4 == 0 ? rng() % bb : 0);
         uint64_t addr = (rng() % 4) * BANK1 + (rng() % 64) * ROW1 + (rng() % 128) * bb;
         if (rng() % 3 == 0) addr = (addr & ~(ROW1 - 1)) + ROW1 - bb * (1 + rng() % 64);  // near a row's end
+        if (rng() % 4 == 0) addr = next;  // on from the last transfer, in its open row (a run from burst 0)
         if (!aligned) addr += 1 + rng() % (bb - 1);
+        next = (addr + len + bb - 1) / bb * bb;
         const unsigned granule = unsigned(rng() % 6 == 0 ? (rng() % 2 ? bb / 2 : bb * 2) : bb);
         const uint64_t granules = (len + granule - 1) / granule;
         // Spacing in 1/8 clocks: 0 (all at once), under the bus's 2 clocks, the platform's
@@ -389,7 +391,13 @@ void compare_paced_runs(unsigned seed, uint64_t tck_ps, unsigned fifo_words, uns
             ready[k] = start + (k + 1) * eighths / 8;
             if (rng() % 50 == 0) ready[k] = start + rng() % 400;  // out of order
         }
-        const hvp::ddr2_engine::pacing pace{ready.data(), ready.size(), granule};
+        hvp::ddr2_engine::pacing pace{ready.data(), ready.size(), granule};
+        // The MIG's form: relative clocks plus an offset, and a floor (the command's arrival)
+        // that may bind the first bursts or none.
+        if (rng() % 3 == 0) {
+            pace.offset = rng() % 64;
+            pace.at_least = t + (rng() % 2 ? rng() % 16 : rng() % 2000);
+        }
         const auto a = fast.transfer(write, addr, len, t, pace, posted);
         const auto b = slow.transfer(write, addr, len, t, pace, posted);
         ASSERT_EQ(clocks_of(a), clocks_of(b)) << i;
