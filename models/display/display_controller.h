@@ -11,6 +11,7 @@
 
 #include "ch7301c.h"
 #include "hvp/hw/display_regs.h"
+#include "payload.h"
 #include "register_device.h"
 
 #include <tlm_utils/simple_initiator_socket.h>
@@ -35,8 +36,11 @@ private:
     void run();  // SC_THREAD: one refresh per iteration
     // The mode for the registers, or null after a warning saying which is wrong.
     const display_regs::mode* check_config();
-    // Reads row y into img; sets read_done_ (the read's data is in then) instead of waiting.
-    bool read_row(uint32_t y, uint32_t width, harris::image555& img);
+    // Row y of the frame buffer into `img` (`keep` false: timed only, when the frame is not
+    // presented and DMI lets the copy be skipped); sets read_done_ (the read's data is in
+    // then) instead of waiting.
+    bool read_row(uint32_t y, uint32_t width, harris::image555& img, bool keep);
+    void invalidate_dmi(sc_dt::uint64 start, sc_dt::uint64 end) { dmi_.invalidate(start, end); }
     void write_present();
 
     ch7301c& encoder_;
@@ -49,6 +53,8 @@ private:
     // adds no timed wake-up of its own between rows (each one would make the MIG hold a
     // far-ahead initiator back for nothing: docs/memory.md).
     sc_core::sc_time read_done_;
+    dmi_cache dmi_;           // the frame buffer's DDR2 rows
+    thread_payload payload_;  // every row read of the thread's
     sc_core::sc_event wake_ev_;
 
     // Registers (display_regs.h). STATUS stores its sticky bits; a read adds the live
