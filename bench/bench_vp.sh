@@ -5,7 +5,7 @@
 #   bench/bench_vp.sh [--runs R] [--short S] [--long L] [--perf] [-- extra harris-vp options]
 #
 # Each case runs harris-vp (whole process, --quiet, pictures saved) for S and for L
-# stereo frames, R times, interleaved. The steady state per frame is
+# stereo frames, in R rounds that each run every case once (interleaved). The steady state per frame is
 # (wall(L) - wall(S)) / (L - S) of one pair of runs, so that loading, bring-up and the
 # first capture are counted apart; start-up is wall(S) - S x steady. Each figure is the
 # median of the R runs (the fastest beside it). Defaults: R 5, S 2, L 22.
@@ -76,16 +76,21 @@ wall() {  # seconds of one whole harris-vp process
 
 results=$out/results.txt
 : >"$results"
-for mode in sequential overlap; do
+# Interleaved: each round runs every case once, so that the machine's drift (tens of per cent
+# within minutes on a shared host) falls on all cases alike and their ratios hold.
+for ((r = 0; r < runs; ++r)); do
   for name in "${names[@]}"; do
-    # shellcheck disable=SC2086  # the inputs are words
-    for ((r = 0; r < runs; ++r)); do
+    for mode in sequential overlap; do
+      # shellcheck disable=SC2086  # the inputs are words
       ts=$(wall --frames "$short" --set fw.pipeline=$mode ${inputs[$name]} "$@")
+      # shellcheck disable=SC2086
       tl=$(wall --frames "$long" --set fw.pipeline=$mode ${inputs[$name]} "$@")
       echo "$mode $name $ts $tl" >>"$results"
+      if [ "$r" = 0 ]; then
+        sim=$(python3 -c "import json; s = json.load(open('$out/run/report.json'))['system']; print(f\"{s['fps']:.2f} fps simulated, {s['frames_dropped']} dropped\")")
+        echo "$mode $name sim $sim" >>"$results"
+      fi
     done
-    sim=$(python3 -c "import json; s = json.load(open('$out/run/report.json'))['system']; print(f\"{s['fps']:.2f} fps simulated, {s['frames_dropped']} dropped\")")
-    echo "$mode $name sim $sim" >>"$results"
   done
 done
 
@@ -101,11 +106,18 @@ for line in open(path):
     cases.setdefault((f[0], f[1]), []).append((float(f[2]), float(f[3])))
 print(f"harris-vp wall time, {runs} runs of {short} and {long_} stereo frames each (median, fastest)")
 print(f"{'mode':<11} {'input':<9} {'steady ms/frame':>16} {'start-up ms':>12}   simulated")
-for (mode, name), rs in cases.items():
+steadies = {}
+for (mode, name), rs in sorted(cases.items(), key=lambda c: (c[0][0] != "sequential", c[0])):
     steady = [(tl - ts) / (long_ - short) for ts, tl in rs]
+    steadies[(mode, name)] = steady
     start = [ts - short * st for (ts, _), st in zip(rs, steady)]
     print(f"{mode:<11} {name:<9} {1000 * statistics.median(steady):8.2f} ({1000 * min(steady):5.2f})"
           f" {1000 * statistics.median(start):6.0f} ({1000 * min(start):4.0f})   {sims.get((mode, name), '')}")
+for (mode, name), steady in steadies.items():
+    seq = steadies.get(("sequential", name))
+    if mode == "overlap" and seq:
+        ratio = statistics.median(o / s for o, s in zip(steady, seq))
+        print(f"overlap / sequential, {name}: {ratio:.3f} (median of the rounds' ratios)")
 print("board: 18.57 ms of processing a stereo frame (paper); goal: steady <= 9.3 ms sequential, overlap within 10 %")
 PY
 
