@@ -218,6 +218,12 @@ struct harris_accel::shared_phase final : row_mover {
     };
     std::deque<output_row> emitted;
     std::vector<std::vector<uint8_t>>& spare_out;
+    // precompute(): the output rows in the order the module emitted them, how many each fed
+    // row (and, last, the frame's end) emitted, and each input row's bytes in its DDR2 page.
+    bool precomputed = false;
+    std::deque<output_row> computed;
+    std::vector<uint32_t> emitted_by_feed;
+    std::vector<uint8_t*> computed_in;
     // When each 256-bit data buffer of a row is full: depth + the pixels it holds.
     std::vector<sc_time> ready;
     bool widths_ok = true;
@@ -324,10 +330,17 @@ struct harris_accel::shared_phase final : row_mover {
     // long before (slots = window + 1).
     bool read_row(uint32_t i, uint64_t at, uint64_t& done) override {
         const uint64_t addr = row_addr(i) + sh.in_offset;
+        if (precomputed)  // the module has had the row (precompute()): only its transfer is left
+            return acc.transfer(tlm::TLM_READ_COMMAND, addr, computed_in[i], sh.in_bytes, at, done, nullptr, st, true);
         uint8_t* in = acc.direct(tlm::TLM_READ_COMMAND, addr, sh.in_bytes);
         const bool in_place = in != nullptr;
         if (!in_place) in = slot_data[i % slots].data();
         if (!acc.transfer(tlm::TLM_READ_COMMAND, addr, in, sh.in_bytes, at, done, nullptr, st, in_place)) return false;
+        unpack_row(i, in);
+        return true;
+    }
+
+    void unpack_row(uint32_t i, const uint8_t* in) {
         switch (j.phase) {
         case accel_regs::PHASE_SOGP:
             layout::unpack_raw(in, w, reinterpret_cast<uint16_t*>(acc.feeding_[(i % slots) * sh.brs_per_row]->data()));
@@ -339,11 +352,15 @@ struct harris_accel::shared_phase final : row_mover {
         }
         default: layout::unpack_cm(in, w, slot_cm[i % slots].data());
         }
-        return true;
     }
 
     // The module reads the row where it lies (it stays until the slot is reused).
     void feed_row(uint32_t i) override {
+        if (precomputed) return release(emitted_by_feed[i]);
+        push_row(i);
+    }
+
+    void push_row(uint32_t i) {
         switch (j.phase) {
         case accel_regs::PHASE_SOGP:
             sogp.push_row(reinterpret_cast<const uint16_t*>(acc.feeding_[(i % slots) * sh.brs_per_row]->data()), w,
@@ -359,10 +376,57 @@ struct harris_accel::shared_phase final : row_mover {
     }
 
     void end_frame() override {
+        if (precomputed) return release(emitted_by_feed[j.height]);
+        end_module_frame();
+    }
+
+    void end_module_frame() {
         switch (j.phase) {
         case accel_regs::PHASE_SOGP: sogp.end_frame(on_sogp); break;
         case accel_regs::PHASE_CM: cms.end_frame(on_cm); break;
         default: nms.end_frame();
+        }
+    }
+
+    // The module's arithmetic for the whole phase first, when every input and output row lies
+    // in a DMI grant: row after row, in the order the schedule feeds them (row i into slot
+    // i % slots, then fed), unpacked from and packed into the DDR2 pages. schedule_rows then
+    // only times the transfers, and hands each output row to its write when the schedule feeds
+    // the row that produced it. Bytes, corners and clocks are those of computing row by row:
+    // the rows, their order and the stage are the same, the transfers are the same calls, a
+    // transfer to a granted page cannot fail, and nothing else writes a phase's input fields or
+    // reads its output field while it runs (the firmware gives each phase its own buffers).
+    // What changes is the host's work: the arithmetic runs in one stretch instead of being cut,
+    // mid-row, by each of the MIG's time-order holds (mig.h), which switched the other
+    // initiators in and out and cost a refill of the caches with this code and these rows.
+    // Without the grants (accurate mode, a target without DMI) the phase computes row by row.
+    bool precompute() {
+        computed_in.assign(j.height, nullptr);
+        for (uint32_t i = 0; i < j.height; ++i) {
+            computed_in[i] = acc.direct(tlm::TLM_READ_COMMAND, row_addr(i) + sh.in_offset, sh.in_bytes);
+            if (!computed_in[i]) return false;
+            if (sh.out_bytes && !acc.direct(tlm::TLM_WRITE_COMMAND, out_addr(int(i)), sh.out_bytes)) return false;
+        }
+        emitted_by_feed.assign(j.height + 1, 0);
+        for (uint32_t i = 0; i < j.height; ++i) {
+            const std::size_t before = emitted.size();
+            unpack_row(i, computed_in[i]);
+            push_row(i);
+            emitted_by_feed[i] = uint32_t(emitted.size() - before);
+        }
+        const std::size_t before = emitted.size();
+        end_module_frame();
+        emitted_by_feed[j.height] = uint32_t(emitted.size() - before);
+        computed.swap(emitted);
+        precomputed = true;
+        return true;
+    }
+
+    // The next n precomputed output rows wait for their write.
+    void release(uint32_t n) {
+        for (; n; --n) {
+            emitted.push_back(std::move(computed.front()));
+            computed.pop_front();
         }
     }
 
@@ -403,6 +467,7 @@ bool harris_accel::run_shared(const job& j, phase_stats& st) {
 
 bool harris_accel::run_shared_phase(const job& j, phase_stats& st) {
     shared_phase phase(*this, j, st);
+    phase.precompute();
     row_schedule_clocks c;
     const bool ok = schedule_rows(phase.schedule_shape(), phase, c);
     st.cycles = c.cycles;

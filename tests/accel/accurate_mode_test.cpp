@@ -1,12 +1,17 @@
 // The fast path (one paced write a row) and the accurate mode (one write a data
 // buffer, at the clock it fills) give the same clocks through the real MIG and
 // DDR2, refreshes and row changes included: the fast path is no approximation.
+// Likewise a phase whose rows lie in DMI grants (its arithmetic computed first, then
+// its transfers timed) and one without DMI (row by row, each row copied), alone or
+// with another initiator's traffic that the MIG serves in time order between them.
+#include "bus.h"
 #include "ddr2.h"
 #include "harris_accel.h"
 #include "mig.h"
 #include "reg_port.h"
 #include "row_layout.h"
 #include "sc_testing.h"
+#include "tlm_bench.h"
 
 #include <tlm_utils/simple_initiator_socket.h>
 
@@ -135,6 +140,108 @@ TEST(accurate_mode, rows_moved_in_place_through_dmi_give_what_copied_rows_give) 
     EXPECT_EQ(d.corners, c.corners);
     EXPECT_EQ(in_place.memory.stats().bursts, copied.memory.stats().bursts);
     EXPECT_EQ(in_place.mig.stats().transfers, copied.mig.stats().transfers);
+    const auto l = hvp::layout::layout_for(w);
+    std::vector<uint8_t> a(l.used_bytes), b(l.used_bytes);
+    for (uint32_t r = 0; r < h; ++r) {
+        in_place.memory.store().read(uint64_t(r) * 8192, a.data(), a.size());
+        copied.memory.store().read(uint64_t(r) * 8192, b.data(), b.size());
+        EXPECT_EQ(a, b) << "row " << r;
+    }
+}
+
+// A second initiator on the same MIG, like the CMOD's capture: a 256-byte write every
+// 130 clocks into rows the phases do not use, from the first phase's start, at its own
+// simulated time. The accelerator books each phase ahead, so the MIG holds its calls
+// (mig.h, time order) and serves the writes between them: the computed-first phase must
+// see that traffic exactly as the row-by-row one does.
+struct shared_bench : sc_module {
+    tlm_utils::simple_initiator_socket<shared_bench> cpu{"cpu"};
+    hvp::testing::initiator capture{"capture"};
+    hvp::bus bus{"bus"};
+    hvp::ddr2 memory{"ddr2"};
+    hvp::mig mig{"mig", memory, no_calibration()};
+    hvp::harris_accel accel;
+    std::vector<uint64_t> capture_done;  // each write's completion, in clocks
+
+    explicit shared_bench(sc_module_name n) : sc_module(n), accel("accel", clk, hvp::accel_arch::shared, {}) {
+        cpu.bind(accel.socket);
+        accel.mem.bind(bus.in);
+        capture.out.bind(bus.in);
+        bus.map(mig.socket, 0, hvp::ddr2_geometry::size_bytes, "mig");
+    }
+    void write(uint32_t reg, uint32_t v) {
+        sc_time d = SC_ZERO_TIME;
+        EXPECT_EQ(hvp::test::transport(cpu, tlm::TLM_WRITE_COMMAND, reg, &v, 4, d), tlm::TLM_OK_RESPONSE);
+        wait(d);
+    }
+    void traffic(unsigned writes) {
+        std::vector<uint8_t> row(256);
+        for (unsigned k = 0; k < writes; ++k) {
+            wait(clk * 130.0);
+            for (std::size_t b = 0; b < row.size(); ++b) row[b] = uint8_t(k + b);
+            EXPECT_EQ(capture.write(uint64_t(1) << 24 | uint64_t(k) * 8192, row), tlm::TLM_OK_RESPONSE);
+            capture_done.push_back(static_cast<uint64_t>((sc_time_stamp() + capture.last_delay) / clk));
+        }
+    }
+    void phases(uint32_t w, uint32_t h, outcome& o) {
+        write(IMAGE_BASE, 0);
+        write(ROW_STRIDE, 8192);
+        write(WIDTH, w);
+        write(HEIGHT, h);
+        write(THRESHOLD, 100);
+        for (uint32_t p = 0; p < 3; ++p) {
+            write(CTRL, ctrl_start(phase(p), 0) | CTRL_IRQ_EN);
+            if (!accel.irq.read()) wait(accel.irq.posedge_event());
+            write(STATUS, STATUS_DONE);
+            o.cycles[p] = accel.last_stats().cycles;
+            o.transactions[p] = accel.last_stats().transactions;
+        }
+        o.corners = accel.last_stats().corners_found;
+    }
+};
+
+void load_frame(shared_bench& b, uint32_t w, uint32_t h) {
+    std::mt19937 rng(11);
+    std::vector<uint16_t> px(w);
+    const auto l = hvp::layout::layout_for(w);
+    std::vector<uint8_t> packed(l.raw_bytes);
+    for (uint32_t r = 0; r < h; ++r) {
+        for (auto& p : px) p = uint16_t(((r / 3 + rng() % 2) % 2) ? 0x7FFF : 0x0421 * (rng() % 8));
+        hvp::layout::pack_raw(px.data(), w, packed.data());
+        b.memory.store().write(uint64_t(r) * 8192 + l.raw_offset, packed.data(), packed.size());
+    }
+}
+
+TEST(accurate_mode, a_phase_computed_first_sees_another_initiators_traffic_as_one_computed_row_by_row) {
+    shared_bench in_place("in_place"), copied("copied"), quiet("quiet");
+    copied.mig.set_dmi_enabled(false);
+    const uint32_t w = 96, h = 32;
+    load_frame(in_place, w, h);
+    load_frame(copied, w, h);
+    load_frame(quiet, w, h);
+    outcome d, c, alone;
+    const unsigned writes = 60;
+    hvp::testing::run([&] {
+        sc_event done[5];
+        sc_spawn([&] { in_place.phases(w, h, d), done[0].notify(); });
+        sc_spawn([&] { copied.phases(w, h, c), done[1].notify(); });
+        sc_spawn([&] { quiet.phases(w, h, alone), done[2].notify(); });
+        sc_spawn([&] { in_place.traffic(writes), done[3].notify(); });
+        sc_spawn([&] { copied.traffic(writes), done[4].notify(); });
+        wait(done[0] & done[1] & done[2] & done[3] & done[4]);
+    });
+    // The traffic met the phases: calls were held, and they took longer than without it.
+    EXPECT_GT(in_place.mig.stats().syncs, 0u);
+    EXPECT_GT(d.cycles[0] + d.cycles[1] + d.cycles[2], alone.cycles[0] + alone.cycles[1] + alone.cycles[2]);
+    for (int p = 0; p < 3; ++p) {
+        EXPECT_EQ(d.cycles[p], c.cycles[p]) << "phase " << p;
+        EXPECT_EQ(d.transactions[p], c.transactions[p]) << "phase " << p;
+    }
+    EXPECT_GT(d.corners, 0u);
+    EXPECT_EQ(d.corners, c.corners);
+    EXPECT_EQ(in_place.capture_done, copied.capture_done);
+    EXPECT_EQ(in_place.mig.stats().syncs, copied.mig.stats().syncs);
+    EXPECT_EQ(in_place.memory.stats().bursts, copied.memory.stats().bursts);
     const auto l = hvp::layout::layout_for(w);
     std::vector<uint8_t> a(l.used_bytes), b(l.used_bytes);
     for (uint32_t r = 0; r < h; ++r) {
