@@ -230,6 +230,9 @@ void cmod_datapath::capture_thread() {
             continue;
         }
         capture_bytes_ += l.raw_bytes;
+        if (pr.info.row + 1 < height_)  // the camera's next row, packed into its DDR2 row next
+            if (const uint8_t* next = dmi_.find(mem, tlm::TLM_WRITE_COMMAND, addr + stride_, l.raw_bytes))
+                prefetch_bytes(next, l.raw_bytes, true);
         for (auto& w : writes_)
             if (w.camera == c && w.owns_br) {
                 cam.release(w.br);

@@ -21,6 +21,15 @@
 
 namespace hvp {
 
+// Asks the caches for n bytes at p ahead of their use (a hint: nothing faults). The DDR2
+// rows an initiator moves in place lie 8 KB apart, or a frame-buffer row apart, a jump the
+// hardware prefetchers do not make, and in the pipelined firmware they were last touched a
+// frame earlier: asking for the next row while this one is worked on saves waiting for it.
+inline void prefetch_bytes(const uint8_t* p, uint32_t n, bool for_write) {
+    for (uint32_t off = 0; off < n; off += 64)
+        for_write ? __builtin_prefetch(p + off, 1) : __builtin_prefetch(p + off, 0);
+}
+
 struct direct_data : tlm::tlm_extension<direct_data> {
     tlm::tlm_extension_base* clone() const override { return new direct_data(*this); }
     void copy_from(const tlm::tlm_extension_base&) override {}

@@ -97,9 +97,12 @@ bool display_controller::read_row(uint32_t y, uint32_t width, harris::image555& 
         status_ |= STATUS_BUS_ERR;
         return false;
     }
-    if (in && keep)
+    if (in && keep) {
         colour_bits(in, dst, width);
-    else if (!in)
+        if (y + 1 < img.height)  // the next row, read at the next line
+            if (const uint8_t* next = dmi_.find(bus, tlm::TLM_READ_COMMAND, addr + bytes, bytes))
+                prefetch_bytes(next, bytes, false);
+    } else if (!in)
         for (uint32_t x = 0; x < width; ++x) dst[x] &= 0x7FFF;  // bit 15 is not a colour bit
     read_done_ = sc_core::sc_time_stamp() + delay;
     return true;

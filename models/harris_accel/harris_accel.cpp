@@ -402,13 +402,20 @@ struct harris_accel::shared_phase final : row_mover {
     // Without the grants (accurate mode, a target without DMI) the phase computes row by row.
     bool precompute() {
         computed_in.assign(j.height, nullptr);
+        std::vector<uint8_t*> out(j.height, nullptr);
         for (uint32_t i = 0; i < j.height; ++i) {
             computed_in[i] = acc.direct(tlm::TLM_READ_COMMAND, row_addr(i) + sh.in_offset, sh.in_bytes);
             if (!computed_in[i]) return false;
-            if (sh.out_bytes && !acc.direct(tlm::TLM_WRITE_COMMAND, out_addr(int(i)), sh.out_bytes)) return false;
+            if (sh.out_bytes && !(out[i] = acc.direct(tlm::TLM_WRITE_COMMAND, out_addr(int(i)), sh.out_bytes)))
+                return false;
         }
         emitted_by_feed.assign(j.height + 1, 0);
         for (uint32_t i = 0; i < j.height; ++i) {
+            // The next input row, and the output row the next feed emits, while this one is
+            // computed (direct_data.h).
+            if (i + 1 < j.height) prefetch_bytes(computed_in[i + 1], sh.in_bytes, false);
+            if (sh.out_bytes && i + 1 >= sh.window / 2 && i + 1 - sh.window / 2 < j.height)
+                prefetch_bytes(out[i + 1 - sh.window / 2], sh.out_bytes, true);
             const std::size_t before = emitted.size();
             unpack_row(i, computed_in[i]);
             push_row(i);
