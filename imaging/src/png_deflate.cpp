@@ -29,6 +29,23 @@ uint8_t* chunk_tail(uint8_t* head, std::size_t n) {
 
 constexpr std::size_t signature_size = 8, ihdr_size = 13, chunk_overhead = 12;
 
+// Each RGB555 value's three bytes widened as to_bgr widens them (c5 << 3 | c5 >> 2),
+// in PNG's order (red, green, blue), and a fourth, 0.
+const uint32_t* widened() {
+    static const std::vector<uint32_t> t = [] {
+        std::vector<uint32_t> t(1u << 15);
+        auto widen = [](unsigned c5) { return uint32_t(c5 << 3 | c5 >> 2); };
+        for (unsigned p = 0; p < t.size(); ++p) {
+            const uint8_t b[4] = {uint8_t(widen(harris::red5(harris::rgb555(p)))),
+                                  uint8_t(widen(harris::green5(harris::rgb555(p)))),
+                                  uint8_t(widen(harris::blue5(harris::rgb555(p)))), 0};
+            std::memcpy(&t[p], b, 4);
+        }
+        return t;
+    }();
+    return t.data();
+}
+
 }  // namespace
 
 png_deflate_encoder::png_deflate_encoder(int level) : compressor_(libdeflate_alloc_compressor(level)) {
@@ -66,33 +83,59 @@ const png_deflate_encoder::bytes& png_deflate_encoder::png_of(const harris::imag
     return e.png;
 }
 
-void png_deflate_encoder::compress(const harris::image555& frame, bytes& out) {
+bool png_deflate_encoder::palette_rows(const harris::image555& frame) {
+    if (!slot_) slot_.reset(new uint16_t[1u << 15]());  // once: 64 KB, all "not seen"
+    uint16_t* const slot = slot_.get();
+    const std::size_t w = frame.width, h = frame.height, line = 1 + w;
+    raw_.resize((1 + 3 * w) * h + 1);  // room for the RGB rows too: one buffer whichever way
+    raw_.size = line * h;
+    colours_ = 0;
+    bool few = true;
+    for (std::size_t r = 0; r < h && few; ++r) {
+        uint8_t* d = &raw_.data[r * line];
+        *d++ = 0;  // filter type None: Up or Paeth save no instructions at level 1 (docs/benchmarks.md)
+        const harris::rgb555* s = &frame.pixels[r * w];
+        for (std::size_t c = 0; c < w; ++c) {
+            const unsigned v = s[c] & 0x7FFF;
+            unsigned k = slot[v];  // 0x100 | index once seen, so 0 means new
+            if (k == 0) [[unlikely]] {
+                if (colours_ == 256) {
+                    few = false;
+                    break;
+                }
+                palette_[colours_] = uint16_t(v);
+                k = slot[v] = uint16_t(0x100 | colours_++);
+            }
+            d[c] = uint8_t(k);
+        }
+    }
+    for (unsigned i = 0; i < colours_; ++i) slot[palette_[i]] = 0;  // ready for the next frame
+    return few;
+}
+
+void png_deflate_encoder::rgb_rows(const harris::image555& frame) {
     // Each RGB555 value's three widened bytes in PNG order, looked up, and a fourth
     // that the next pixel overwrites: one 4-byte store a pixel (the row's last spills
     // into the next row's filter byte, written after it, or the byte past the end).
-    static const std::vector<uint32_t> widened = [] {
-        std::vector<uint32_t> t(1u << 15);
-        auto widen = [](unsigned c5) { return uint32_t(c5 << 3 | c5 >> 2); };
-        for (unsigned p = 0; p < t.size(); ++p) {
-            const uint8_t b[4] = {uint8_t(widen(harris::red5(harris::rgb555(p)))),
-                                  uint8_t(widen(harris::green5(harris::rgb555(p)))),
-                                  uint8_t(widen(harris::blue5(harris::rgb555(p)))), 0};
-            std::memcpy(&t[p], b, 4);
-        }
-        return t;
-    }();
     const std::size_t w = frame.width, h = frame.height, line = 1 + 3 * w;
     raw_.resize(line * h + 1);
+    const uint32_t* const wide = widened();
     for (std::size_t r = 0; r < h; ++r) {
         uint8_t* d = &raw_.data[r * line];
         *d++ = 0;  // filter type None: at level 1 the Sub and Up filters give larger files
         const harris::rgb555* s = &frame.pixels[r * w];
-        for (std::size_t c = 0; c < w; ++c, d += 3) std::memcpy(d, &widened[s[c] & 0x7FFF], 4);
+        for (std::size_t c = 0; c < w; ++c, d += 3) std::memcpy(d, &wide[s[c] & 0x7FFF], 4);
     }
     raw_.size = line * h;
-    // Signature, IHDR, IDAT with the zlib stream compressed straight into it, IEND.
+}
+
+void png_deflate_encoder::compress(const harris::image555& frame, bytes& out) {
+    const bool palette = palette_rows(frame);
+    if (!palette) rgb_rows(frame);
+    // Signature, IHDR, [PLTE,] IDAT with the zlib stream compressed straight into it, IEND.
+    const std::size_t w = frame.width, h = frame.height, plte_size = palette ? 3 * std::size_t(colours_) : 0;
     const std::size_t bound = libdeflate_zlib_compress_bound(compressor_, raw_.size);
-    out.resize(signature_size + 3 * chunk_overhead + ihdr_size + bound);
+    out.resize(signature_size + 4 * chunk_overhead + ihdr_size + plte_size + bound);
     static const uint8_t signature[signature_size] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
     uint8_t* p = out.data.get();
     std::memcpy(p, signature, signature_size);
@@ -100,12 +143,18 @@ void png_deflate_encoder::compress(const harris::image555& frame, bytes& out) {
     uint8_t* d = chunk_head(ihdr, "IHDR", ihdr_size);
     put32(d, uint32_t(w));
     put32(d + 4, uint32_t(h));
-    d[8] = 8;   // bits per channel
-    d[9] = 2;   // colour type RGB
-    d[10] = 0;  // deflate
-    d[11] = 0;  // adaptive filtering (every row uses None)
-    d[12] = 0;  // not interlaced
+    d[8] = 8;                // bits per channel, or per palette index
+    d[9] = palette ? 3 : 2;  // colour type palette or RGB
+    d[10] = 0;               // deflate
+    d[11] = 0;               // adaptive filtering (every row uses None)
+    d[12] = 0;               // not interlaced
     uint8_t* idat = chunk_tail(ihdr, ihdr_size);
+    if (palette) {
+        uint8_t* plte = idat;
+        d = chunk_head(plte, "PLTE", plte_size);
+        for (unsigned i = 0; i < colours_; ++i, d += 3) std::memcpy(d, &widened()[palette_[i]], 3);
+        idat = chunk_tail(plte, plte_size);
+    }
     uint8_t* z_at = idat + 8;
     const std::size_t z = libdeflate_zlib_compress(compressor_, raw_.data.get(), raw_.size, z_at, bound);
     if (z == 0) throw image_error("libdeflate: compression failed");  // cannot happen with the bound's buffer

@@ -7,9 +7,12 @@
 #include "test_files.h"
 
 #include <gtest/gtest.h>
+#include <libdeflate.h>
 #include <opencv2/imgcodecs.hpp>
+#include <zlib.h>
 
 #include <filesystem>
+#include <map>
 
 namespace fs = std::filesystem;
 
@@ -32,7 +35,138 @@ harris::image555 smooth(unsigned w, unsigned h) {
 
 cv::Mat decode(const std::vector<uint8_t>& png) { return cv::imdecode(png, cv::IMREAD_UNCHANGED); }
 
+// A frame of exactly n distinct colours (n <= 32768), each at least once, in a
+// scattered order; grey ones (r = g = b) when grey, else spread over all channels.
+harris::image555 colours(unsigned n, bool grey, unsigned w = 64, unsigned h = 48) {
+    harris::image555 f(w, h);
+    auto colour = [&](unsigned i) {
+        return grey ? harris::pack_rgb555(i, i, i) : harris::rgb555((i * 7919u + 3) & 0x7FFF);  // 7919 odd: distinct
+    };
+    for (std::size_t i = 0; i < f.pixels.size(); ++i) f.pixels[i] = colour(unsigned((i * 31 + i / w) % n));
+    for (unsigned i = 0; i < n; ++i) f.pixels[i * 3 % f.pixels.size()] = colour(i);  // every one present
+    return f;
+}
+
+unsigned distinct(const harris::image555& f) {
+    std::map<harris::rgb555, int> seen;
+    for (auto p : f.pixels) seen[p] = 1;
+    return unsigned(seen.size());
+}
+
+// The PNG that the format (and this encoder's documented choices) make of a frame,
+// built here independently: 8-bit RGB rows, or with `palette` the colours in order of
+// first appearance and one index a pixel, filter None on every row, the rows
+// compressed by libdeflate at level 1 into one IDAT.
+std::vector<uint8_t> expected_png(const harris::image555& f, bool palette) {
+    const cv::Mat bgr = imaging::to_bgr(f);
+    std::vector<uint8_t> rows, plte;
+    std::map<harris::rgb555, uint8_t> index;
+    for (std::size_t r = 0; r < f.height; ++r) {
+        rows.push_back(0);
+        for (std::size_t c = 0; c < f.width; ++c) {
+            const cv::Vec3b px = bgr.at<cv::Vec3b>(int(r), int(c));
+            const uint8_t rgb[3] = {px[2], px[1], px[0]};
+            if (!palette) {
+                rows.insert(rows.end(), rgb, rgb + 3);
+                continue;
+            }
+            const auto it = index.emplace(f.at(r, c), uint8_t(index.size())).first;
+            if (plte.size() / 3 == it->second) plte.insert(plte.end(), rgb, rgb + 3);
+            rows.push_back(it->second);
+        }
+    }
+    std::vector<uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    auto chunk = [&](const char* type, const std::vector<uint8_t>& data) {
+        for (int i = 3; i >= 0; --i) png.push_back(uint8_t(data.size() >> (8 * i)));
+        std::vector<uint8_t> body(type, type + 4);
+        body.insert(body.end(), data.begin(), data.end());
+        png.insert(png.end(), body.begin(), body.end());
+        const uLong crc = crc32(0, body.data(), uInt(body.size()));
+        for (int i = 3; i >= 0; --i) png.push_back(uint8_t(crc >> (8 * i)));
+    };
+    std::vector<uint8_t> ihdr;
+    for (uint32_t v : {uint32_t(f.width), uint32_t(f.height)})
+        for (int i = 3; i >= 0; --i) ihdr.push_back(uint8_t(v >> (8 * i)));
+    ihdr.insert(ihdr.end(), {8, uint8_t(palette ? 3 : 2), 0, 0, 0});
+    chunk("IHDR", ihdr);
+    if (palette) chunk("PLTE", plte);
+    libdeflate_compressor* z = libdeflate_alloc_compressor(1);
+    std::vector<uint8_t> idat(libdeflate_zlib_compress_bound(z, rows.size()));
+    idat.resize(libdeflate_zlib_compress(z, rows.data(), rows.size(), idat.data(), idat.size()));
+    libdeflate_free_compressor(z);
+    chunk("IDAT", idat);
+    chunk("IEND", {});
+    return png;
+}
+
 }  // namespace
+
+// Frames of at most 256 colours are palette PNGs: the bytes the format gives, and any
+// decoder's pixels exactly the RGB path's (the widened RGB555 picture).
+TEST(png_deflate, a_frame_of_at_most_256_colours_is_a_palette_png_of_the_same_pixels) {
+    imaging::png_deflate_encoder enc;
+    std::vector<uint8_t> png;
+    for (unsigned n : {1u, 2u, 32u, 255u, 256u})
+        for (bool grey : {true, false}) {
+            if (grey && n > 32) continue;  // RGB555 has 32 greys
+            const auto f = colours(n, grey);
+            ASSERT_EQ(distinct(f), n);
+            enc.encode(f, png);
+            EXPECT_EQ(png, expected_png(f, true)) << n << (grey ? " greys" : " colours");
+            EXPECT_EQ(png[25], 3) << n;  // IHDR's colour type
+            const cv::Mat back = decode(png);
+            ASSERT_EQ(back.type(), CV_8UC3);
+            EXPECT_EQ(cv::norm(back, imaging::to_bgr(f), cv::NORM_INF), 0) << n << (grey ? " greys" : " colours");
+        }
+}
+
+// 257 colours (the 257th at the very end, after the palette pass has filled 256) take
+// the RGB path with its bytes unchanged; the next frame's palette starts afresh.
+TEST(png_deflate, a_257th_colour_gives_the_rgb_png_and_the_next_frame_its_own_palette) {
+    imaging::png_deflate_encoder enc;
+    std::vector<uint8_t> png;
+    auto f = colours(256, false);
+    f.pixels.back() = harris::pack_rgb555(31, 31, 31);
+    ASSERT_EQ(distinct(colours(256, false)), 256u);
+    ASSERT_EQ(distinct(f), 257u);
+    enc.encode(f, png);
+    EXPECT_EQ(png, expected_png(f, false));
+    EXPECT_EQ(png[25], 2);
+    EXPECT_EQ(cv::norm(decode(png), imaging::to_bgr(f), cv::NORM_INF), 0);
+    auto two = colours(2, false);  // colours the failed pass had seen, in a new order
+    std::swap(two.pixels[0], two.pixels[1]);
+    enc.encode(two, png);
+    EXPECT_EQ(png, expected_png(two, true));
+    EXPECT_EQ(cv::norm(decode(png), imaging::to_bgr(two), cv::NORM_INF), 0);
+    enc.encode(noise(640, 480, 9), png);  // thousands of colours, a full-size frame
+    EXPECT_EQ(png, expected_png(noise(640, 480, 9), false));
+}
+
+// The 16th bit of a pixel is not part of the colour: ignored by both paths.
+TEST(png_deflate, the_unused_top_bit_does_not_make_a_colour) {
+    imaging::png_deflate_encoder enc;
+    std::vector<uint8_t> png;
+    auto f = colours(256, false), clean = f;
+    for (std::size_t i = 0; i < f.pixels.size(); i += 2) f.pixels[i] |= 0x8000;
+    enc.encode(f, png);
+    EXPECT_EQ(png, expected_png(clean, true));
+}
+
+// Two different frames through one encoder, in both orders and again: each PNG is the
+// one a fresh encoder makes of that frame (the reuse of the last two never mixes them).
+TEST(png_deflate, two_frames_in_either_order_each_get_their_own_png) {
+    const auto palette = colours(33, false, 640, 480), rgb = noise(640, 480, 7);
+    const auto grey = colours(32, true, 640, 480);
+    for (const auto& [a, b] : {std::pair{&palette, &rgb}, std::pair{&rgb, &palette}, std::pair{&palette, &grey},
+                               std::pair{&grey, &palette}}) {
+        imaging::png_deflate_encoder enc;
+        std::vector<uint8_t> png;
+        for (const harris::image555* f : {a, b, a, b, b, a}) {
+            enc.encode(*f, png);
+            EXPECT_EQ(png, expected_png(*f, distinct(*f) <= 256));
+        }
+    }
+}
 
 TEST(png_deflate, frames_decode_to_exactly_the_widened_picture) {
     imaging::png_deflate_encoder enc;

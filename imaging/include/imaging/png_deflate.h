@@ -54,9 +54,18 @@ private:
     // The PNG of frame, kept with the last two pictures': encoded anew, or reused.
     const bytes& png_of(const harris::image555& frame);
     void compress(const harris::image555& frame, bytes& out);
+    // The rows of palette indices into raw_ and the palette into palette_ and colours_,
+    // in one pass; false (raw_ then unusable) as soon as a 257th colour appears.
+    bool palette_rows(const harris::image555& frame);
+    void rgb_rows(const harris::image555& frame);  // the rows of 8-bit RGB into raw_
 
     libdeflate_compressor* compressor_;
-    bytes raw_;
+    bytes raw_;  // the rows as PNG filters them (filter byte, then pixels)
+    // Per RGB555 value 0x100 | its palette index once seen in this frame, else 0; only
+    // the entries of palette_ are set between frames' passes.
+    std::unique_ptr<uint16_t[]> slot_;
+    uint16_t palette_[256];  // the frame's colours in order of first appearance
+    unsigned colours_ = 0;
     struct encoded {
         harris::image555 frame;
         bytes png;
