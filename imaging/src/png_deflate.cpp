@@ -84,32 +84,55 @@ const png_deflate_encoder::bytes& png_deflate_encoder::png_of(const harris::imag
 }
 
 bool png_deflate_encoder::palette_rows(const harris::image555& frame) {
-    if (!slot_) slot_.reset(new uint16_t[1u << 15]());  // once: 64 KB, all "not seen"
+    // Indexed by the whole 16-bit pixel, so the hot loop needs no mask: a colour's two
+    // values (top bit clear and set) are filled together.
+    if (!slot_) slot_.reset(new uint16_t[1u << 16]());  // once: 128 KB, all "not seen"
     uint16_t* const slot = slot_.get();
     const std::size_t w = frame.width, h = frame.height, line = 1 + w;
     raw_.resize((1 + 3 * w) * h + 1);  // room for the RGB rows too: one buffer whichever way
     raw_.size = line * h;
-    colours_ = 0;
+    unsigned n = 0;
+    // A pixel's index, its colour added to the palette on first sight; false at the 257th.
+    auto index = [&](harris::rgb555 p, uint8_t& out) {
+        unsigned k = slot[p];
+        if (k == 0) {
+            if (n == 256) return false;
+            const unsigned v = p & 0x7FFFu;
+            palette_[n] = uint16_t(v);
+            k = 0x100 | n++;
+            slot[v] = slot[v | 0x8000] = uint16_t(k);
+        }
+        out = uint8_t(k);
+        return true;
+    };
     bool few = true;
     for (std::size_t r = 0; r < h && few; ++r) {
         uint8_t* d = &raw_.data[r * line];
         *d++ = 0;  // filter type None: Up or Paeth save no instructions at level 1 (docs/benchmarks.md)
         const harris::rgb555* s = &frame.pixels[r * w];
-        for (std::size_t c = 0; c < w; ++c) {
-            const unsigned v = s[c] & 0x7FFF;
-            unsigned k = slot[v];  // 0x100 | index once seen, so 0 means new
-            if (k == 0) [[unlikely]] {
-                if (colours_ == 256) {
-                    few = false;
-                    break;
-                }
-                palette_[colours_] = uint16_t(v);
-                k = slot[v] = uint16_t(0x100 | colours_++);
-            }
-            d[c] = uint8_t(k);
+        std::size_t c = 0;
+        // Four pixels at a time, one branch for the four: taken only when one of them is
+        // a colour not seen yet (a few dozen times a frame), and then the four again one
+        // by one. Each byte is stored as it is looked up: stores the compiler would
+        // otherwise merge into one word at a cost of ten instructions.
+        for (; c + 4 <= w; c += 4) {
+            const unsigned k0 = slot[s[c]];
+            d[c] = uint8_t(k0);
+            const unsigned k1 = slot[s[c + 1]];
+            d[c + 1] = uint8_t(k1);
+            const unsigned k2 = slot[s[c + 2]];
+            d[c + 2] = uint8_t(k2);
+            const unsigned k3 = slot[s[c + 3]];
+            d[c + 3] = uint8_t(k3);
+            if (k0 & k1 & k2 & k3 & 0x100) [[likely]]
+                continue;
+            for (std::size_t i = c; i < c + 4 && few; ++i) few = index(s[i], d[i]);
+            if (!few) break;
         }
+        for (; c < w && few; ++c) few = index(s[c], d[c]);
     }
-    for (unsigned i = 0; i < colours_; ++i) slot[palette_[i]] = 0;  // ready for the next frame
+    colours_ = n;
+    for (unsigned i = 0; i < n; ++i) slot[palette_[i]] = slot[palette_[i] | 0x8000] = 0;  // for the next frame
     return few;
 }
 

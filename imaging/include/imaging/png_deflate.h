@@ -61,8 +61,8 @@ private:
 
     libdeflate_compressor* compressor_;
     bytes raw_;  // the rows as PNG filters them (filter byte, then pixels)
-    // Per RGB555 value 0x100 | its palette index once seen in this frame, else 0; only
-    // the entries of palette_ are set between frames' passes.
+    // Per 16-bit pixel value 0x100 | its colour's palette index once seen in this frame,
+    // else 0; all 0 between frames' passes.
     std::unique_ptr<uint16_t[]> slot_;
     uint16_t palette_[256];  // the frame's colours in order of first appearance
     unsigned colours_ = 0;
