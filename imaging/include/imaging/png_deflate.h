@@ -2,16 +2,27 @@
 //
 // The stored PNGs of png_writer.h cost 922 KB a 640x480 frame. Measured on the
 // frames harris-vp shows (docs/platform.md, "harris-vp's outputs"), libdeflate at
-// level 1 with no row filter gives the smallest files for the time: 142 KB in
-// about 4 ms for the opencv-doc pair, 312 KB in about 5 ms for the built-in scene
-// (stored: 922 KB in under 1 ms); zlib at level 1 took 1.4 to 2 times as long for
-// larger files, and the Sub and Up filters made the files larger at level 1.
-// Encoding runs off the simulation's thread (frame_writer.h), on the second core.
+// level 1 with no row filter gives the smallest files for the time; zlib at level 1
+// took 1.4 to 2 times as long for larger files, and the Sub and Up filters made the
+// RGB files larger at level 1. Encoding runs off the simulation's thread
+// (frame_writer.h), on the second core.
+//
+// A frame of at most 256 distinct colours (the grey opencv-doc pictures have 32
+// greys and the red of the corner marks) is written as an 8-bit palette PNG: one
+// byte a pixel instead of three, so a third of the deflate input. Its colours are
+// found and its rows of indices built in one pass (a table from pixel value to
+// index, ~5.5 instructions a pixel), which gives up at the 257th colour; such a
+// frame (the built-in scene has ~330) is written as 8-bit RGB, byte for byte as
+// before palettes existed. The palette is in order of first appearance (raster
+// order), widened as the RGB path widens. Per picture (callgrind, bench_png): the
+// opencv-doc frame 26.8 -> 12.5 M instructions and 142 -> 87 KB; the scene's RGB
+// PNG 43.1 -> 43.9 M, the pass giving up at row 300, and 312 KB as before.
+// Either way any viewer shows exactly the widened RGB555 pixels.
 //
 // A picture the encoder has just encoded (the same size and pixels as one of the last
 // two, e.g. a static scene's left and right at every frame) is not encoded again: its
 // PNG bytes are reused, which costs a comparison of the pixels (~50 us for 640x480)
-// instead of the compression (~4 ms).
+// instead of the compression (~2 to 5 ms).
 #pragma once
 
 #include "harris/pipeline.h"
@@ -34,9 +45,9 @@ public:
     png_deflate_encoder(const png_deflate_encoder&) = delete;
     png_deflate_encoder& operator=(const png_deflate_encoder&) = delete;
 
-    // The PNG (8-bit RGB) of an RGB555 frame widened as to_bgr widens it
-    // (c5 << 3 | c5 >> 2), into out. Throws image_error for an empty or
-    // inconsistent frame.
+    // The PNG (8-bit palette for at most 256 colours, else 8-bit RGB) of an RGB555
+    // frame widened as to_bgr widens it (c5 << 3 | c5 >> 2; the unused top bit of a
+    // pixel ignored), into out. Throws image_error for an empty or inconsistent frame.
     void encode(const harris::image555& frame, std::vector<uint8_t>& out);
     // Encodes and writes to path; throws image_error naming the path when it cannot
     // be written.
