@@ -114,13 +114,15 @@ outcome decode_png(std::FILE* f, cv::Mat& out, std::string& why, bool check_only
     png_init_io(png, f);
     png_read_info(png, info);
     const int depth = png_get_bit_depth(png, info), type = png_get_color_type(png, info);
-    const bool ours = depth == 8 && (type == PNG_COLOR_TYPE_RGB || type == PNG_COLOR_TYPE_GRAY) &&
-                      !png_get_valid(png, info, PNG_INFO_tRNS) &&
-                      png_get_interlace_type(png, info) == PNG_INTERLACE_NONE;
+    // Palette PNGs too: harris-vp writes its few-colour frames so (png_deflate.h).
+    const bool ours =
+        depth == 8 && (type == PNG_COLOR_TYPE_RGB || type == PNG_COLOR_TYPE_GRAY || type == PNG_COLOR_TYPE_PALETTE) &&
+        !png_get_valid(png, info, PNG_INFO_tRNS) && png_get_interlace_type(png, info) == PNG_INTERLACE_NONE;
     const bool whole = ours && !check_only;
     const int passes = png_set_interlace_handling(png);
     if (whole) {
         if (type == PNG_COLOR_TYPE_GRAY) png_set_gray_to_rgb(png);
+        if (type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
         png_set_bgr(png);
     }
     png_read_update_info(png, info);

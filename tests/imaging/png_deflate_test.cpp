@@ -152,6 +152,22 @@ TEST(png_deflate, the_unused_top_bit_does_not_make_a_colour) {
     EXPECT_EQ(png, expected_png(clean, true));
 }
 
+// harris-vp's PNGs as inputs (a recorded run replayed): load_picture decodes both kinds
+// itself, without OpenCV's codecs, to what cv::imread gives.
+TEST(png_deflate, both_kinds_of_png_read_back_without_opencv_codecs) {
+    const fs::path dir = hvp::testing::scratch("png_back");
+    fs::create_directories(dir);
+    imaging::png_deflate_encoder enc;
+    for (const auto& f : {colours(33, false, 640, 480), noise(640, 480, 8)}) {
+        const std::string path = (dir / (std::to_string(distinct(f)) + ".png")).string();
+        enc.write(path, f);
+        const cv::Mat own = imaging::decode_jpeg_png(path);
+        ASSERT_FALSE(own.empty()) << path;
+        EXPECT_EQ(cv::norm(own, imaging::to_bgr(f), cv::NORM_INF), 0) << path;
+        EXPECT_EQ(cv::norm(own, cv::imread(path, cv::IMREAD_COLOR), cv::NORM_INF), 0) << path;
+    }
+}
+
 // Two different frames through one encoder, in both orders and again: each PNG is the
 // one a fresh encoder makes of that frame (the reuse of the last two never mixes them).
 TEST(png_deflate, two_frames_in_either_order_each_get_their_own_png) {

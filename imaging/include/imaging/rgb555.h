@@ -33,9 +33,9 @@ cv::Mat load_picture(const std::string& path);
 // fresh memory, whose first touch is a page fault each 4 KB.
 cv::Mat load_picture(const std::string& path, cv::Mat reuse);
 // The picture when the file is a JPEG or PNG that the built-in decoders take whole
-// (no EXIF, not CMYK; 8-bit grey or RGB PNG without transparency or interlacing),
-// else empty: load_picture then asks OpenCV. Throws image_error when the file is a
-// JPEG or PNG that is truncated or corrupt.
+// (no EXIF, not CMYK; 8-bit grey, RGB or palette PNG without transparency or
+// interlacing), else empty: load_picture then asks OpenCV. Throws image_error
+// when the file is a JPEG or PNG that is truncated or corrupt.
 cv::Mat decode_jpeg_png(const std::string& path);
 // Throws image_error naming the path when load_picture would: a JPEG or PNG is
 // decoded but not reconstructed (libjpeg at 1/8 scale, libpng into one scratch row:
