@@ -108,7 +108,7 @@ bool png_deflate_encoder::palette_rows(const harris::image555& frame) {
     bool few = true;
     for (std::size_t r = 0; r < h && few; ++r) {
         uint8_t* d = &raw_.data[r * line];
-        *d++ = 0;  // filter type None: Up or Paeth save no instructions at level 1 (docs/benchmarks.md)
+        *d++ = 0;  // filter type None: Up and Paeth cost more than they save deflate (docs/benchmarks.md)
         const harris::rgb555* s = &frame.pixels[r * w];
         std::size_t c = 0;
         // Four pixels at a time, one branch for the four: taken only when one of them is
