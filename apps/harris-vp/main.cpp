@@ -80,7 +80,7 @@ int sc_main(int argc, char** argv) {
         report.set_resources(with_matcher);
     }
     report.set_provenance(o.params->to_json(), hvp::app::provenance(o));
-    hvp::app::progress_line progress(!o.quiet, o.frames);
+    hvp::app::progress_line progress(!o.quiet, o.frames, hvp::app::progress_line::after_seconds_from_environment());
     uint64_t captured = 0;
     std::unique_ptr<hvp::app::frame_outputs> outputs;
     std::function<uint64_t()> clock_now;

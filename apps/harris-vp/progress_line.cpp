@@ -1,12 +1,24 @@
 #include "progress_line.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <unistd.h>
 
 namespace hvp::app {
 
-progress_line::progress_line(bool enabled, uint64_t total_frames)
-    : enabled_(enabled && ::isatty(STDERR_FILENO)), total_(total_frames), start_(clock::now()) {}
+progress_line::progress_line(bool enabled, uint64_t total_frames, double after_seconds)
+    : enabled_(enabled && ::isatty(STDERR_FILENO)),
+      total_(total_frames),
+      after_seconds_(after_seconds),
+      start_(clock::now()) {}
+
+double progress_line::after_seconds_from_environment() {
+    const char* v = std::getenv("HVP_PROGRESS_AFTER_S");
+    if (!v || !*v) return 1.0;
+    char* end = nullptr;
+    const double s = std::strtod(v, &end);
+    return (*end == 0 && s >= 0) ? s : 1.0;
+}
 
 std::string progress_line::format(uint64_t done, uint64_t total, double simulated_ms, double wall_seconds) {
     const double fps = wall_seconds > 0 ? double(done) / wall_seconds : 0;
@@ -22,7 +34,7 @@ void progress_line::frame_done(uint64_t done, double simulated_ms) {
     if (!enabled_) return;
     const auto now = clock::now();
     const double wall = std::chrono::duration<double>(now - start_).count();
-    if (wall < 1.0) return;  // short runs get no line
+    if (wall < after_seconds_) return;  // short runs get no line
     if (drawn_ && now - last_draw_ < std::chrono::milliseconds(100) && done < total_) return;
     std::fprintf(stderr, "\r%s\033[K", format(done, total_, simulated_ms, wall).c_str());
     std::fflush(stderr);

@@ -1,7 +1,9 @@
 // A progress line on standard error for runs longer than a second, redrawn in
 // place with \r: frames done of the total, simulated time, frames per second of
 // wall time and the time left. Only when standard error is a terminal (a log file
-// or a pipe gets no \r clutter) and not with --quiet.
+// or a pipe gets no \r clutter) and not with --quiet. The second is the default of
+// `after_seconds`; harris-vp takes another from HVP_PROGRESS_AFTER_S (the tests use 0,
+// so that whether a line shows does not depend on how fast the machine runs frames).
 #pragma once
 
 #include <chrono>
@@ -13,7 +15,9 @@ namespace hvp::app {
 class progress_line {
 public:
     // enabled: --quiet was not given; the line is drawn only if stderr is a terminal too.
-    progress_line(bool enabled, uint64_t total_frames);
+    progress_line(bool enabled, uint64_t total_frames, double after_seconds = 1.0);
+    // HVP_PROGRESS_AFTER_S when it is a number of seconds >= 0, else 1.
+    static double after_seconds_from_environment();
     // After each frame: frames done so far and the simulated time in ms.
     void frame_done(uint64_t done, double simulated_ms);
     // Clears the line (before the table or an error message is printed).
@@ -26,6 +30,7 @@ private:
     using clock = std::chrono::steady_clock;
     bool enabled_, drawn_ = false;
     uint64_t total_;
+    double after_seconds_;
     clock::time_point start_, last_draw_;
 };
 

@@ -352,11 +352,14 @@ TEST(outputs, a_source_failing_mid_run_exits_1_and_keeps_the_frames_done) {
     EXPECT_EQ(tree(out), run_files(done, all));
 }
 
+// HVP_PROGRESS_AFTER_S=0 draws the line from the first frame, so that these do not
+// depend on how fast the machine runs frames (a run of the default second would).
+const std::string vp_line_at_once = "HVP_PROGRESS_AFTER_S=0 " + vp;
+
 TEST(outputs, no_progress_line_when_standard_error_is_not_a_terminal) {
     const fs::path out = scratch("no_tty");
-    const auto r = run_vp("--frames 150 --out " + out.string());
+    const auto r = hvp::testing::run_command(vp_line_at_once + " --frames 20 --out " + out.string());
     ASSERT_EQ(r.status, 0) << r.err;
-    ASSERT_GT(report_of(out).at("wall_seconds").get<double>(), 1.0);  // long enough for a line on a terminal
     EXPECT_EQ(r.err.find('\r'), std::string::npos);
     EXPECT_EQ(r.err.find("harris-vp: frame"), std::string::npos);
 }
@@ -365,16 +368,22 @@ TEST(outputs, a_progress_line_on_a_terminal) {
     if (std::system("command -v script >/dev/null 2>&1") != 0)
         GTEST_SKIP() << "needs script(1) from util-linux for a pty";
     const fs::path out = scratch("tty");
-    const auto r =
-        hvp::testing::run_command("script -qec \"" + vp + " --frames 150 --out " + out.string() + "\" /dev/null");
-    ASSERT_EQ(r.status, 0) << r.out;
-    ASSERT_GT(report_of(out).at("wall_seconds").get<double>(), 1.0);
-    EXPECT_NE(r.out.find("\rharris-vp: frame "), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find(" of 150, "), std::string::npos);
-    EXPECT_NE(r.out.find(" frames/s, "), std::string::npos);
-    // --quiet: none.
-    const auto q = hvp::testing::run_command("script -qec \"" + vp + " --quiet --frames 150 --out " + out.string() +
+    const auto r = hvp::testing::run_command("script -qec \"" + vp_line_at_once + " --frames 20 --out " + out.string() +
                                              "\" /dev/null");
+    ASSERT_EQ(r.status, 0) << r.out;
+    EXPECT_NE(r.out.find("\rharris-vp: frame "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(" of 20, "), std::string::npos);
+    EXPECT_NE(r.out.find(" frames/s, "), std::string::npos);
+    // The last frame is always drawn, then the line is cleared before the table.
+    EXPECT_NE(r.out.find("harris-vp: frame 20 of 20, "), std::string::npos) << r.out;
+    // A run shorter than the delay: none.
+    const auto s = hvp::testing::run_command("script -qec \"HVP_PROGRESS_AFTER_S=1000 " + vp + " --frames 20 --out " +
+                                             out.string() + "\" /dev/null");
+    ASSERT_EQ(s.status, 0) << s.out;
+    EXPECT_EQ(s.out.find("harris-vp: frame"), std::string::npos) << s.out;
+    // --quiet: none.
+    const auto q = hvp::testing::run_command("script -qec \"" + vp_line_at_once + " --quiet --frames 20 --out " +
+                                             out.string() + "\" /dev/null");
     ASSERT_EQ(q.status, 0) << q.out;
     EXPECT_EQ(q.out.find("harris-vp: frame"), std::string::npos) << q.out;
 }
