@@ -331,22 +331,22 @@ TEST(outputs, a_source_failing_mid_run_exits_1_and_keeps_the_frames_done) {
     const fs::path dir = scratch("vanishing");
     fs::create_directories(dir);
     const cv::Mat scene = hvp::make_scene_source(hvp::stereo_view::left)->frame(0);
-    for (int i = 0; i < 30; ++i) cv::imwrite((dir / ("s_" + std::to_string(i) + ".png")).string(), scene);
+    for (int i = 0; i < 60; ++i) cv::imwrite((dir / ("s_" + std::to_string(i) + ".png")).string(), scene);
     const fs::path out = scratch("vanishing_out");
     const std::string o = out.string(), seq = (dir / "s_%d.png").string();
-    const std::string script = vp + " --quiet --frames 30 --left " + seq + " --right " + seq + " --out " + o +
+    const std::string script = vp + " --quiet --frames 60 --left " + seq + " --right " + seq + " --out " + o +
                                " & pid=$!; while [ ! -e " + o +
                                "/frame0001/corners_right.csv ] && kill -0 $pid 2>/dev/null;" +
-                               " do sleep 0.01; done; rm -f " + dir.string() + "/s_2?.png; wait $pid";
+                               " do sleep 0.01; done; rm -f " + dir.string() + "/s_5?.png; wait $pid";
     const auto r = hvp::testing::run_command("sh -c '" + script + "'");
     EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.err.find("s_2"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("s_5"), std::string::npos) << r.err;
     const json j = report_of(out);
     const unsigned done = j.at("frames_completed").get<unsigned>();
     EXPECT_GE(done, 2u);
-    EXPECT_LE(done, 20u);
+    EXPECT_LE(done, 50u);
     EXPECT_FALSE(j.at("interrupted").get<bool>());
-    EXPECT_NE(j.at("error").get<std::string>().find("s_2"), std::string::npos);
+    EXPECT_NE(j.at("error").get<std::string>().find("s_5"), std::string::npos);
     std::set<unsigned> all;
     for (unsigned f = 0; f < done; ++f) all.insert(f);
     EXPECT_EQ(tree(out), run_files(done, all));
