@@ -326,7 +326,8 @@ TEST(outputs, sigterm_ends_the_run_after_a_frame_with_its_outputs_and_status_143
 }
 
 // A sequence whose files go missing once the run is under way: the sensor fails
-// mid-run (the checks before the run saw every file).
+// mid-run (the checks before the run saw every file). The last ten of 60 go, so that the
+// run cannot reach them before they are gone, however fast it runs its frames.
 TEST(outputs, a_source_failing_mid_run_exits_1_and_keeps_the_frames_done) {
     const fs::path dir = scratch("vanishing");
     fs::create_directories(dir);
