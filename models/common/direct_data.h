@@ -16,6 +16,7 @@
 
 #include <tlm>
 
+#include <array>
 #include <cstdint>
 #include <map>
 
@@ -63,11 +64,13 @@ public:
     void invalidate(uint64_t start, uint64_t end) {
         for (auto it = regions_.begin(); it != regions_.end();)
             it = (it->second.start <= end && start <= it->second.end) ? regions_.erase(it) : std::next(it);
+        recent_.fill(nullptr);
     }
     // Off: every access copies through the payload (and nothing is asked for).
     void set_enabled(bool on) {
         enabled_ = on;
         regions_.clear();
+        recent_.fill(nullptr);
     }
 
 private:
@@ -76,13 +79,22 @@ private:
         uint8_t* ptr;
         bool read, write;
     };
-    const entry* lookup(uint64_t addr) const {
+    // The region holding addr: first from `recent_`, the last region found in each 8 KB
+    // slot (a DDR2 row, the grant's usual size) of 32 MB, which holds the board's image and
+    // frame-buffer sets (memory_map.h) without two rows sharing a slot; else from the map.
+    // The initiators look up a row or two a transfer, thousands of rows a frame, and
+    // walking the map's cold nodes for each cost more than what the row's work then took.
+    const entry* lookup(uint64_t addr) {
+        const entry*& hint = recent_[(addr >> 13) % recent_.size()];
+        if (hint && hint->start <= addr && addr <= hint->end) return hint;
         auto it = regions_.upper_bound(addr);
         if (it == regions_.begin()) return nullptr;
         --it;
-        return addr <= it->second.end ? &it->second : nullptr;
+        if (addr > it->second.end) return nullptr;
+        return hint = &it->second;  // map nodes stay put until erased (invalidate clears these)
     }
     std::map<uint64_t, entry> regions_;  // by start address, disjoint
+    std::array<const entry*, 4096> recent_{};
     bool enabled_ = true;
 };
 
