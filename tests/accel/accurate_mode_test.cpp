@@ -30,16 +30,23 @@ hvp::mig_config no_calibration() {
     return c;
 }
 
+// The accelerator and a second initiator (`capture`, used by the last test) on a bus in
+// front of the MIG, as on the board.
 struct bench : sc_module {
     tlm_utils::simple_initiator_socket<bench> cpu{"cpu"};
+    hvp::testing::initiator capture{"capture"};
+    hvp::bus bus{"bus"};
     hvp::ddr2 memory{"ddr2"};
     hvp::mig mig{"mig", memory, no_calibration()};
     hvp::harris_accel accel;
+    std::vector<uint64_t> capture_done;  // each of capture's writes' completion, in clocks
 
     bench(sc_module_name n, const hvp::accel_timing& t)
         : sc_module(n), accel("accel", clk, hvp::accel_arch::shared, t) {
         cpu.bind(accel.socket);
-        accel.mem.bind(mig.socket);
+        accel.mem.bind(bus.in);
+        capture.out.bind(bus.in);
+        bus.map(mig.socket, 0, hvp::ddr2_geometry::size_bytes, "mig");
     }
     void write(uint32_t reg, uint32_t v) {
         sc_time d = SC_ZERO_TIME;
@@ -53,6 +60,17 @@ struct bench : sc_module {
         write(STATUS, STATUS_DONE);
         return accel.last_stats().cycles;
     }
+    // Like the CMOD's capture: a 256-byte write every 130 clocks, at this process's own
+    // simulated time, into rows from 16 MB on (the phases use the first rows).
+    void traffic(unsigned writes) {
+        std::vector<uint8_t> row(256);
+        for (unsigned k = 0; k < writes; ++k) {
+            wait(clk * 130.0);
+            for (std::size_t b = 0; b < row.size(); ++b) row[b] = uint8_t(k + b);
+            EXPECT_EQ(capture.write(uint64_t(1) << 24 | uint64_t(k) * 8192, row), tlm::TLM_OK_RESPONSE);
+            capture_done.push_back(static_cast<uint64_t>((sc_time_stamp() + capture.last_delay) / clk));
+        }
+    }
 };
 
 struct outcome {
@@ -61,13 +79,13 @@ struct outcome {
     uint64_t corners = 0;
 };
 
-void load_frame(bench& b, uint32_t w, uint32_t h) {
-    std::mt19937 rng(7);
+void load_frame(bench& b, uint32_t w, uint32_t h, unsigned seed = 7, unsigned stripe = 4) {
+    std::mt19937 rng(seed);
     std::vector<uint16_t> px(w);
     const auto l = hvp::layout::layout_for(w);
     std::vector<uint8_t> packed(l.raw_bytes);
     for (uint32_t r = 0; r < h; ++r) {
-        for (auto& p : px) p = uint16_t(((r / 4 + rng() % 2) % 2) ? 0x7FFF : 0x0421 * (rng() % 8));
+        for (auto& p : px) p = uint16_t(((r / stripe + rng() % 2) % 2) ? 0x7FFF : 0x0421 * (rng() % 8));
         hvp::layout::pack_raw(px.data(), w, packed.data());
         b.memory.store().write(uint64_t(r) * 8192 + l.raw_offset, packed.data(), packed.size());
     }
@@ -149,83 +167,25 @@ TEST(accurate_mode, rows_moved_in_place_through_dmi_give_what_copied_rows_give) 
     }
 }
 
-// A second initiator on the same MIG, like the CMOD's capture: a 256-byte write every
-// 130 clocks into rows the phases do not use, from the first phase's start, at its own
-// simulated time. The accelerator books each phase ahead, so the MIG holds its calls
+// A second initiator on the same MIG, like the CMOD's capture (bench::traffic), from the
+// first phase's start. The accelerator books each phase ahead, so the MIG holds its calls
 // (mig.h, time order) and serves the writes between them: the computed-first phase must
 // see that traffic exactly as the row-by-row one does.
-struct shared_bench : sc_module {
-    tlm_utils::simple_initiator_socket<shared_bench> cpu{"cpu"};
-    hvp::testing::initiator capture{"capture"};
-    hvp::bus bus{"bus"};
-    hvp::ddr2 memory{"ddr2"};
-    hvp::mig mig{"mig", memory, no_calibration()};
-    hvp::harris_accel accel;
-    std::vector<uint64_t> capture_done;  // each write's completion, in clocks
-
-    explicit shared_bench(sc_module_name n) : sc_module(n), accel("accel", clk, hvp::accel_arch::shared, {}) {
-        cpu.bind(accel.socket);
-        accel.mem.bind(bus.in);
-        capture.out.bind(bus.in);
-        bus.map(mig.socket, 0, hvp::ddr2_geometry::size_bytes, "mig");
-    }
-    void write(uint32_t reg, uint32_t v) {
-        sc_time d = SC_ZERO_TIME;
-        EXPECT_EQ(hvp::test::transport(cpu, tlm::TLM_WRITE_COMMAND, reg, &v, 4, d), tlm::TLM_OK_RESPONSE);
-        wait(d);
-    }
-    void traffic(unsigned writes) {
-        std::vector<uint8_t> row(256);
-        for (unsigned k = 0; k < writes; ++k) {
-            wait(clk * 130.0);
-            for (std::size_t b = 0; b < row.size(); ++b) row[b] = uint8_t(k + b);
-            EXPECT_EQ(capture.write(uint64_t(1) << 24 | uint64_t(k) * 8192, row), tlm::TLM_OK_RESPONSE);
-            capture_done.push_back(static_cast<uint64_t>((sc_time_stamp() + capture.last_delay) / clk));
-        }
-    }
-    void phases(uint32_t w, uint32_t h, outcome& o) {
-        write(IMAGE_BASE, 0);
-        write(ROW_STRIDE, 8192);
-        write(WIDTH, w);
-        write(HEIGHT, h);
-        write(THRESHOLD, 100);
-        for (uint32_t p = 0; p < 3; ++p) {
-            write(CTRL, ctrl_start(phase(p), 0) | CTRL_IRQ_EN);
-            if (!accel.irq.read()) wait(accel.irq.posedge_event());
-            write(STATUS, STATUS_DONE);
-            o.cycles[p] = accel.last_stats().cycles;
-            o.transactions[p] = accel.last_stats().transactions;
-        }
-        o.corners = accel.last_stats().corners_found;
-    }
-};
-
-void load_frame(shared_bench& b, uint32_t w, uint32_t h) {
-    std::mt19937 rng(11);
-    std::vector<uint16_t> px(w);
-    const auto l = hvp::layout::layout_for(w);
-    std::vector<uint8_t> packed(l.raw_bytes);
-    for (uint32_t r = 0; r < h; ++r) {
-        for (auto& p : px) p = uint16_t(((r / 3 + rng() % 2) % 2) ? 0x7FFF : 0x0421 * (rng() % 8));
-        hvp::layout::pack_raw(px.data(), w, packed.data());
-        b.memory.store().write(uint64_t(r) * 8192 + l.raw_offset, packed.data(), packed.size());
-    }
-}
-
 TEST(accurate_mode, a_phase_computed_first_sees_another_initiators_traffic_as_one_computed_row_by_row) {
-    shared_bench in_place("in_place"), copied("copied"), quiet("quiet");
+    const hvp::accel_timing t;
+    bench in_place("in_place", t), copied("copied", t), quiet("quiet", t);
     copied.mig.set_dmi_enabled(false);
     const uint32_t w = 96, h = 32;
-    load_frame(in_place, w, h);
-    load_frame(copied, w, h);
-    load_frame(quiet, w, h);
+    load_frame(in_place, w, h, 11, 3);
+    load_frame(copied, w, h, 11, 3);
+    load_frame(quiet, w, h, 11, 3);
     outcome d, c, alone;
     const unsigned writes = 60;
     hvp::testing::run([&] {
         sc_event done[5];
-        sc_spawn([&] { in_place.phases(w, h, d), done[0].notify(); });
-        sc_spawn([&] { copied.phases(w, h, c), done[1].notify(); });
-        sc_spawn([&] { quiet.phases(w, h, alone), done[2].notify(); });
+        sc_spawn([&] { run_phases(in_place, w, h, d), done[0].notify(); });
+        sc_spawn([&] { run_phases(copied, w, h, c), done[1].notify(); });
+        sc_spawn([&] { run_phases(quiet, w, h, alone), done[2].notify(); });
         sc_spawn([&] { in_place.traffic(writes), done[3].notify(); });
         sc_spawn([&] { copied.traffic(writes), done[4].notify(); });
         wait(done[0] & done[1] & done[2] & done[3] & done[4]);
