@@ -120,6 +120,26 @@ void run_side_by_side(bench& x, bench& y, uint32_t w, uint32_t h, outcome& ox, o
     });
 }
 
+// Moved in place (d, DMI) or copied (c): the same clocks, transactions, corners, bursts and
+// DDR2 fields (each row's raw, SOGP and CM).
+void expect_same_phases(bench& in_place, const outcome& d, bench& copied, const outcome& c, uint32_t w, uint32_t h) {
+    for (int p = 0; p < 3; ++p) {
+        EXPECT_EQ(d.cycles[p], c.cycles[p]) << "phase " << p;
+        EXPECT_EQ(d.transactions[p], c.transactions[p]) << "phase " << p;
+    }
+    EXPECT_GT(d.corners, 0u);
+    EXPECT_EQ(d.corners, c.corners);
+    EXPECT_EQ(in_place.memory.stats().bursts, copied.memory.stats().bursts);
+    EXPECT_EQ(in_place.mig.stats().transfers, copied.mig.stats().transfers);
+    const auto l = hvp::layout::layout_for(w);
+    std::vector<uint8_t> a(l.used_bytes), b(l.used_bytes);
+    for (uint32_t r = 0; r < h; ++r) {
+        in_place.memory.store().read(uint64_t(r) * 8192, a.data(), a.size());
+        copied.memory.store().read(uint64_t(r) * 8192, b.data(), b.size());
+        EXPECT_EQ(a, b) << "row " << r;
+    }
+}
+
 // Both boards live in one simulation (a SystemC kernel is elaborated once a process)
 // and run side by side from time 0, so their refresh counters agree.
 TEST(accurate_mode, one_write_a_data_buffer_gives_the_same_clocks_as_one_paced_write_a_row) {
@@ -150,21 +170,7 @@ TEST(accurate_mode, rows_moved_in_place_through_dmi_give_what_copied_rows_give) 
     load_frame(copied, w, h);
     outcome d, c;
     run_side_by_side(in_place, copied, w, h, d, c);
-    for (int p = 0; p < 3; ++p) {
-        EXPECT_EQ(d.cycles[p], c.cycles[p]) << "phase " << p;
-        EXPECT_EQ(d.transactions[p], c.transactions[p]) << "phase " << p;
-    }
-    EXPECT_GT(d.corners, 0u);
-    EXPECT_EQ(d.corners, c.corners);
-    EXPECT_EQ(in_place.memory.stats().bursts, copied.memory.stats().bursts);
-    EXPECT_EQ(in_place.mig.stats().transfers, copied.mig.stats().transfers);
-    const auto l = hvp::layout::layout_for(w);
-    std::vector<uint8_t> a(l.used_bytes), b(l.used_bytes);
-    for (uint32_t r = 0; r < h; ++r) {
-        in_place.memory.store().read(uint64_t(r) * 8192, a.data(), a.size());
-        copied.memory.store().read(uint64_t(r) * 8192, b.data(), b.size());
-        EXPECT_EQ(a, b) << "row " << r;
-    }
+    expect_same_phases(in_place, d, copied, c, w, h);
 }
 
 // A second initiator on the same MIG, like the CMOD's capture (bench::traffic), from the
@@ -193,22 +199,9 @@ TEST(accurate_mode, a_phase_computed_first_sees_another_initiators_traffic_as_on
     // The traffic met the phases: calls were held, and they took longer than without it.
     EXPECT_GT(in_place.mig.stats().syncs, 0u);
     EXPECT_GT(d.cycles[0] + d.cycles[1] + d.cycles[2], alone.cycles[0] + alone.cycles[1] + alone.cycles[2]);
-    for (int p = 0; p < 3; ++p) {
-        EXPECT_EQ(d.cycles[p], c.cycles[p]) << "phase " << p;
-        EXPECT_EQ(d.transactions[p], c.transactions[p]) << "phase " << p;
-    }
-    EXPECT_GT(d.corners, 0u);
-    EXPECT_EQ(d.corners, c.corners);
+    expect_same_phases(in_place, d, copied, c, w, h);
     EXPECT_EQ(in_place.capture_done, copied.capture_done);
     EXPECT_EQ(in_place.mig.stats().syncs, copied.mig.stats().syncs);
-    EXPECT_EQ(in_place.memory.stats().bursts, copied.memory.stats().bursts);
-    const auto l = hvp::layout::layout_for(w);
-    std::vector<uint8_t> a(l.used_bytes), b(l.used_bytes);
-    for (uint32_t r = 0; r < h; ++r) {
-        in_place.memory.store().read(uint64_t(r) * 8192, a.data(), a.size());
-        copied.memory.store().read(uint64_t(r) * 8192, b.data(), b.size());
-        EXPECT_EQ(a, b) << "row " << r;
-    }
 }
 
 }  // namespace
