@@ -8,7 +8,9 @@
 # stereo frames, in R rounds that each run every case once (interleaved). The steady state per frame is
 # (wall(L) - wall(S)) / (L - S) of one pair of runs, so that loading, bring-up and the
 # first capture are counted apart; start-up is wall(S) - S x steady. Each figure is the
-# median of the R runs (the fastest beside it). Defaults: R 5, S 2, L 22.
+# median of the R runs (the fastest beside it). Defaults: R 5, S 2, L 102 (with L 22 a
+# round is the difference of a 0.07 s and a 0.2 s run, and the machine's drift moved the
+# two modes' ratio from 0.95 to 1.3 a minute apart).
 #
 # Inputs: Debian's opencv-doc stereo pairs. "repeated" shows left01/right01 at every
 # frame; "sequence" cycles through the 13 distinct pairs there are (left01..left14 and
@@ -19,7 +21,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${BUILD_DIR:-$here/build}
-runs=5 short=2 long=22 perf=0
+runs=5 short=2 long=102 perf=0
 while [ $# -gt 0 ]; do
   case $1 in
     --runs) runs=$2; shift 2 ;;
