@@ -53,6 +53,11 @@ hvp::run_report::counters snapshot(const hvp::ddr2_stats& s) {
 int sc_main(int argc, char** argv) {
     const auto wall_start = std::chrono::steady_clock::now();
     const hvp::app::options o = hvp::app::parse_options(argc, argv);
+    double progress_after_s = 1.0;
+    if (std::string problem; !hvp::app::progress_line::after_seconds_from_environment(progress_after_s, problem)) {
+        std::cerr << "harris-vp: " << problem << "\n";
+        return hvp::app::exit_usage;
+    }
 
     // Everything that can be wrong with the input is found before the simulation starts.
     hvp::app::checked_inputs in = hvp::app::preflight(o);
@@ -80,7 +85,7 @@ int sc_main(int argc, char** argv) {
         report.set_resources(with_matcher);
     }
     report.set_provenance(o.params->to_json(), hvp::app::provenance(o));
-    hvp::app::progress_line progress(!o.quiet, o.frames, hvp::app::progress_line::after_seconds_from_environment());
+    hvp::app::progress_line progress(!o.quiet, o.frames, progress_after_s);
     uint64_t captured = 0;
     std::unique_ptr<hvp::app::frame_outputs> outputs;
     std::function<uint64_t()> clock_now;

@@ -1,5 +1,6 @@
 #include "progress_line.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <unistd.h>
@@ -12,12 +13,18 @@ progress_line::progress_line(bool enabled, uint64_t total_frames, double after_s
       after_seconds_(after_seconds),
       start_(clock::now()) {}
 
-double progress_line::after_seconds_from_environment() {
+bool progress_line::after_seconds_from_environment(double& seconds, std::string& problem) {
+    seconds = 1.0;
     const char* v = std::getenv("HVP_PROGRESS_AFTER_S");
-    if (!v || !*v) return 1.0;
+    if (!v) return true;
     char* end = nullptr;
     const double s = std::strtod(v, &end);
-    return (*end == 0 && s >= 0) ? s : 1.0;
+    if (!*v || *end != 0 || !(s >= 0) || s == HUGE_VAL) {
+        problem = std::string("HVP_PROGRESS_AFTER_S=") + v + " is not a number of seconds (0 or more)";
+        return false;
+    }
+    seconds = s;
+    return true;
 }
 
 std::string progress_line::format(uint64_t done, uint64_t total, double simulated_ms, double wall_seconds) {

@@ -16,8 +16,9 @@ class progress_line {
 public:
     // enabled: --quiet was not given; the line is drawn only if stderr is a terminal too.
     progress_line(bool enabled, uint64_t total_frames, double after_seconds = 1.0);
-    // HVP_PROGRESS_AFTER_S when it is a number of seconds >= 0, else 1.
-    static double after_seconds_from_environment();
+    // HVP_PROGRESS_AFTER_S (1 when it is not set); false, with `problem` naming it, when it
+    // is set to anything but a number of seconds >= 0.
+    static bool after_seconds_from_environment(double& seconds, std::string& problem);
     // After each frame: frames done so far and the simulated time in ms.
     void frame_done(uint64_t done, double simulated_ms);
     // Clears the line (before the table or an error message is printed).

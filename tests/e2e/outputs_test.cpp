@@ -357,6 +357,18 @@ TEST(outputs, a_source_failing_mid_run_exits_1_and_keeps_the_frames_done) {
 // depend on how fast the machine runs frames (a run of the default second would).
 const std::string vp_line_at_once = "HVP_PROGRESS_AFTER_S=0 " + vp;
 
+TEST(outputs, a_progress_delay_that_is_not_a_number_of_seconds_is_bad_input) {
+    for (const char* bad : {"abc", "-1", "2s", ""}) {
+        const fs::path out = scratch("bad_delay");
+        const auto r = hvp::testing::run_command(std::string("HVP_PROGRESS_AFTER_S='") + bad + "' " + vp +
+                                                 " --frames 2 --out " + out.string());
+        EXPECT_EQ(r.status, 2) << bad;
+        EXPECT_EQ(r.err,
+                  std::string("harris-vp: HVP_PROGRESS_AFTER_S=") + bad + " is not a number of seconds (0 or more)\n");
+        EXPECT_FALSE(fs::exists(out)) << "nothing is written";
+    }
+}
+
 TEST(outputs, no_progress_line_when_standard_error_is_not_a_terminal) {
     const fs::path out = scratch("no_tty");
     const auto r = hvp::testing::run_command(vp_line_at_once + " --frames 20 --out " + out.string());
