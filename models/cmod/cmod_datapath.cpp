@@ -3,6 +3,7 @@
 #include "hvp/hw/cmod_regs.h"
 #include "hvp/hw/memory_map.h"
 #include "payload.h"
+#include "pixel_words.h"
 #include "row_layout.h"
 
 #include <algorithm>
@@ -12,27 +13,6 @@
 using namespace sc_core;
 
 namespace hvp {
-namespace {
-
-// A camera row's 16-bit words, bytes in the order the sensor sent them, as 15-bit pixels.
-// The BR and the pixel buffer never overlap (restrict): the loops then run in vector registers.
-void take_pixels(const uint8_t* __restrict src, uint16_t* __restrict px, std::size_t n, bool lsb_first) {
-    if (lsb_first) {
-        for (std::size_t x = 0; x < n; ++x) {
-            uint16_t v;
-            std::memcpy(&v, src + 2 * x, 2);
-            px[x] = v & 0x7FFF;
-        }
-    } else {
-        for (std::size_t x = 0; x < n; ++x) {
-            uint16_t v;
-            std::memcpy(&v, src + 2 * x, 2);
-            px[x] = uint16_t(__builtin_bswap16(v)) & 0x7FFF;
-        }
-    }
-}
-
-}  // namespace
 
 cmod_datapath::cmod_datapath(sc_module_name name, sc_time clock_period)
     : register_device(name, clock_period), mem("mem") {
@@ -208,7 +188,7 @@ void cmod_datapath::capture_thread() {
         // while the packed row streams into DDR2.
         const uint8_t* src = cam.row_data(pr.br);
         px.resize(width_);
-        take_pixels(src, px.data(), width_, ctrl_ & CTRL_LSB_FIRST);
+        rgb555_from_words(src, px.data(), width_, !(ctrl_ & CTRL_LSB_FIRST));  // in the order the sensor sent them
         const auto l = layout::layout_for(width_);
         const uint64_t addr = uint64_t(base_[c]) + uint64_t(pr.info.row) * stride_ + l.raw_offset;
         // Packed straight into the DDR2 row when DMI allows, the write then timed only.

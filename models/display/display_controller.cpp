@@ -1,5 +1,6 @@
 #include "display_controller.h"
 #include "hvp/hw/display_regs.h"
+#include "pixel_words.h"
 
 #include <algorithm>
 #include <cstring>
@@ -8,18 +9,6 @@
 namespace hvp {
 
 using namespace display_regs;
-
-namespace {
-// A frame-buffer row's words without bit 15 (not a colour bit). The DDR2 page and the frame
-// never overlap (restrict): the loop then runs in vector registers.
-void colour_bits(const uint8_t* __restrict src, harris::rgb555* __restrict dst, std::size_t n) {
-    for (std::size_t x = 0; x < n; ++x) {
-        uint16_t v;
-        std::memcpy(&v, src + 2 * x, 2);
-        dst[x] = v & 0x7FFF;
-    }
-}
-}  // namespace
 
 display_controller::display_controller(sc_core::sc_module_name name, ch7301c& encoder, sc_core::sc_time clock_period,
                                        bool refresh_always)
@@ -98,7 +87,7 @@ bool display_controller::read_row(uint32_t y, uint32_t width, harris::image555& 
         return false;
     }
     if (in && keep) {
-        colour_bits(in, dst, width);
+        rgb555_from_words(in, dst, width, false);
         if (y + 1 < img.height)  // the next row, read at the next line
             if (const uint8_t* next = dmi_.find(bus, tlm::TLM_READ_COMMAND, addr + bytes, bytes))
                 prefetch_bytes(next, bytes, false);
