@@ -17,6 +17,10 @@ camera_driver::camera_driver(sc_core::sc_module_name name, sc_core::sc_time cloc
     write_port_[1].bind(br1_.port_a);
     set_msg_type("camera_driver");
     irq_from(status_, STATUS_BR0_FULL | STATUS_BR1_FULL | STATUS_STICKY, ctrl_, CTRL_IRQ_EN);
+    SC_HAS_PROCESS(camera_driver);
+    SC_METHOD(apply_due_releases);
+    sensitive << release_due_;
+    dont_initialize();
 }
 
 uint32_t camera_driver::status() const {
@@ -32,15 +36,58 @@ uint32_t camera_driver::status() const {
 
 void camera_driver::release(unsigned k) {
     k &= 1;
+    const bool annotated = deferred_[k];
+    apply_due_releases();
+    if (annotated && !deferred_[k]) return;  // its annotated time had come: it is free already
+    deferred_[k] = false;                    // given back before its time
     if (!info_[k].full) {
         std::ostringstream m;
         m << name() << ": release of BR" << k << ", which holds no row; ignored";
         SC_REPORT_WARNING(msg_type(), m.str().c_str());
         return;
     }
+    free_br(k);
+}
+
+void camera_driver::free_br(unsigned k) {
     info_[k].full = false;
     if (info_[k ^ 1].full) oldest_ = k ^ 1;
     update_irq();
+}
+
+void camera_driver::release(unsigned k, const sc_core::sc_time& at) {
+    k &= 1;
+    if (at <= sc_core::sc_time_stamp()) return release(k);
+    if (!info_[k].full) return release(k);             // warns: no row to give back
+    if (deferred_[k] && release_at_[k] <= at) return;  // the earlier time stands
+    deferred_[k] = true;
+    release_at_[k] = at;
+    deferred_order_[k] = ++deferrals_;
+    schedule_release_irq();
+}
+
+void camera_driver::apply_due_releases() {
+    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    for (;;) {
+        int k = -1;
+        for (unsigned i = 0; i < camera_regs::row_brs; ++i)
+            if (deferred_[i] && release_at_[i] <= now &&
+                (k < 0 || release_at_[i] < release_at_[k] ||
+                 (release_at_[i] == release_at_[k] && deferred_order_[i] < deferred_order_[k])))
+                k = int(i);
+        if (k < 0) break;
+        deferred_[k] = false;
+        free_br(unsigned(k));
+    }
+    schedule_release_irq();
+}
+
+void camera_driver::schedule_release_irq() {
+    if (!(ctrl_ & CTRL_IRQ_EN)) return;
+    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    for (unsigned i = 0; i < camera_regs::row_brs; ++i)
+        if (deferred_[i] && release_at_[i] > now)
+            release_due_.notify(release_at_[i] - now);  // the earlier of two notifications stands
 }
 
 bool camera_driver::dvp_samples_frame() const { return ctrl_ & CTRL_ENABLE; }
@@ -56,6 +103,7 @@ void camera_driver::dvp_frame_start(uint64_t) {
 
 void camera_driver::dvp_row_done(const dvp_row& row) {
     if (!capturing_) return;
+    apply_due_releases();
     unsigned k = next_;
     if (info_[k].full) k ^= 1;  // the controller took them out of order: use the free one
     if (info_[k].full || row.size > row_br_bytes) {

@@ -39,8 +39,19 @@ public:
     block_ram& br(unsigned k) { return k ? br1_ : br0_; }
     const block_ram& br(unsigned k) const { return k ? br1_ : br0_; }
     const uint8_t* row_data(unsigned k) const { return br(k).data(); }
-    row_info info(unsigned k) const { return info_[k & 1]; }
+    row_info info(unsigned k) {
+        apply_due_releases();
+        return info_[k & 1];
+    }
     void release(unsigned k);
+    // The holder gives BR k back at `at` (not before now) without waiting for that time:
+    // a loosely-timed release, as a b_transport's annotated delay. The BR is free from
+    // `at` on for everything that looks at it (a row arriving, the registers, info());
+    // the driver applies it when next looked at, and at `at` itself only while its
+    // interrupt is enabled (the line would change then). So the holder needs no wake-up
+    // of its own, which would be pending activity that every time-ordered DDR2 access
+    // behind it is held for (mig.h). A release(k) before `at` gives it back at once.
+    void release(unsigned k, const sc_core::sc_time& at);
     // Called when a BR has just been filled, inside the sensor's process: it must
     // not wait (notify an event of your own instead), or the sensor stalls.
     void on_row_ready(row_ready_fn fn) { row_ready_ = std::move(fn); }
@@ -57,7 +68,14 @@ public:
     void dvp_frame_end(uint64_t frame) override;
 
 private:
-    uint32_t br_info(unsigned k) const { return (info_[k].frame & 0xFFFF) << 16 | (info_[k].row & 0xFFFF); }
+    uint32_t br_info(unsigned k) {
+        apply_due_releases();
+        return (info_[k].frame & 0xFFFF) << 16 | (info_[k].row & 0xFFFF);
+    }
+    void free_br(unsigned k);
+    // The annotated releases whose time has come, in the order of their times.
+    void apply_due_releases();
+    void schedule_release_irq();  // while the interrupt is enabled: wake at the next release
 
     block_ram br0_, br1_;
     tlm_utils::simple_initiator_socket<camera_driver> write_port_[2];
@@ -68,6 +86,11 @@ private:
     unsigned next_ = 0;    // BR the next row goes to
     unsigned oldest_ = 0;  // with both full, the BR filled first
     bool capturing_ = false;
+    // release(k, at) not yet applied: its time, and the order they were given in.
+    bool deferred_[2] = {false, false};
+    sc_core::sc_time release_at_[2];
+    uint64_t deferred_order_[2] = {0, 0}, deferrals_ = 0;
+    sc_core::sc_event release_due_;
 
     // Registers (camera_driver_regs.h). STATUS stores its sticky bits; a read adds the live ones.
     reg32 ctrl_{*this,
@@ -78,13 +101,18 @@ private:
                 nullptr,
                 [this](uint32_t) {
                     if (!(ctrl_ & camera_regs::CTRL_ENABLE)) capturing_ = false;  // stops at once; restarts at a VSYNC
+                    apply_due_releases();
+                    schedule_release_irq();
                 }};
     reg32 status_{*this,
                   "STATUS",
                   camera_regs::STATUS,
                   0,
                   reg_rules::rw().w1c(camera_regs::STATUS_STICKY).hw(~camera_regs::STATUS_STICKY),
-                  [this] { return status(); }};
+                  [this] {
+                      apply_due_releases();
+                      return status();
+                  }};
     reg32 frame_count_{*this, "FRAME_COUNT", camera_regs::FRAME_COUNT, 0, reg_rules::ro(), [this] { return frames_; }};
     reg32 row_count_{*this, "ROW_COUNT", camera_regs::ROW_COUNT, 0, reg_rules::ro(), [this] { return rows_; }};
     // Any write clears the count.
@@ -101,12 +129,10 @@ private:
                        for (unsigned k = 0; k < camera_regs::row_brs; ++k)
                            if (v & (1u << k)) release(k);
                    }};
-    reg32 row_bytes_{*this,
-                     "ROW_BYTES",
-                     camera_regs::ROW_BYTES,
-                     0,
-                     reg_rules::ro(),
-                     [this] { return info_[oldest_].bytes ? info_[oldest_].bytes : camera_regs::row_br_bytes; }};
+    reg32 row_bytes_{*this, "ROW_BYTES", camera_regs::ROW_BYTES, 0, reg_rules::ro(), [this] {
+                         apply_due_releases();
+                         return info_[oldest_].bytes ? info_[oldest_].bytes : camera_regs::row_br_bytes;
+                     }};
 };
 
 }  // namespace hvp

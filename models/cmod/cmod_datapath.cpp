@@ -88,8 +88,9 @@ void cmod_datapath::write_ctrl(uint32_t v) {
 bool cmod_datapath::holds(unsigned camera, unsigned br) const {
     for (const auto& r : rows_)
         if (r.camera == camera && r.br == br) return true;
+    const sc_time now = sc_time_stamp();  // writes over but not yet retired hold nothing
     for (const auto& w : writes_)
-        if (w.camera == camera && w.br == br && w.owns_br) return true;
+        if (w.camera == camera && w.br == br && w.owns_br && w.done > now) return true;
     return false;
 }
 
@@ -98,11 +99,9 @@ bool cmod_datapath::holds(unsigned camera, unsigned br) const {
 void cmod_datapath::retire() {
     using namespace cmod_regs;
     const sc_time now = sc_time_stamp();
-    while (!writes_.empty() && writes_.front().done <= now) {
-        const row_write w = writes_.front();
-        writes_.pop_front();
-        if (w.owns_br) cams_[w.camera]->release(w.br);
-    }
+    // A write's BR went back to its driver when the write was issued, for the time the
+    // write is over (camera_driver::release(k, at)): nothing to wake up for here.
+    while (!writes_.empty() && writes_.front().done <= now) writes_.pop_front();
     if (done_pending_ && last_done_ <= now) {
         done_pending_ = false;
         status_ = (status_ & ~STATUS_CAPTURING) | STATUS_DONE_CAPTURE;
@@ -155,9 +154,7 @@ void cmod_datapath::capture_thread() {
         retire();
         if (rows_.empty()) {
             const sc_time now = sc_time_stamp();
-            if (!writes_.empty())
-                wait(writes_.front().done - now, row_ev_);
-            else if (done_pending_)
+            if (done_pending_)
                 wait(last_done_ - now, row_ev_);
             else
                 wait(row_ev_);
@@ -219,6 +216,7 @@ void cmod_datapath::capture_thread() {
                 w.owns_br = false;
             }
         writes_.push_back({c, pr.br, t, true});
+        cam.release(pr.br, t);  // its BR is free when the write is over
         row_queue_max_ = std::max<uint64_t>(row_queue_max_, writes_.size());
         last_done_ = std::max(last_done_, t);
         if (++rows_done_[c] == height_) {

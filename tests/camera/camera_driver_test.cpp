@@ -225,3 +225,104 @@ TEST(camera_driver, releasing_an_empty_br_warns) {
 }
 
 }  // namespace
+
+// release(k, at): the BR is free from `at` on, as if the holder had waited until then and
+// released it, but with no process of its own waking at `at` (pending activity that every
+// time-ordered DDR2 access behind it would be held for).
+namespace {
+// The reference: the holder's wait, as an event queue per BR and a method that releases.
+struct waiting_releaser : sc_module {
+    hvp::camera_driver& driver;
+    sc_event_queue due[2];
+    SC_HAS_PROCESS(waiting_releaser);
+    waiting_releaser(sc_module_name n, hvp::camera_driver& d) : sc_module(n), driver(d) {
+        SC_METHOD(release0);
+        sensitive << due[0];
+        dont_initialize();
+        SC_METHOD(release1);
+        sensitive << due[1];
+        dont_initialize();
+    }
+    void release0() { driver.release(0); }
+    void release1() { driver.release(1); }
+};
+}  // namespace
+
+TEST(camera_driver, a_release_for_a_later_time_frees_the_br_then_as_a_waiting_holder_would) {
+    bench annotated("annotated", 1), waited("waited", 1);
+    waiting_releaser reference("reference", waited.driver);
+    // Each row is given back 2 lines and 1 us after it arrived: row r + 2 (2 lines later)
+    // still finds both BRs full and is dropped, row r + 3 finds row r's BR free. So of every
+    // three rows the third is dropped: rows 2, 5, 8, ..., 160 of the 480.
+    const sc_time hold = 2 * annotated.sensor.line_time() + sc_time(1, SC_US);
+    std::vector<std::pair<unsigned, uint32_t>> taken[2];  // (BR, row) as each arrived
+    annotated.driver.on_row_ready([&](unsigned k, const hvp::camera_driver::row_info& i) {
+        taken[0].emplace_back(k, i.row);
+        annotated.driver.release(k, sc_time_stamp() + hold);
+    });
+    waited.driver.on_row_ready([&](unsigned k, const hvp::camera_driver::row_info& i) {
+        taken[1].emplace_back(k, i.row);
+        reference.due[k].notify(hold);
+    });
+    hvp::testing::expect_reports expect;  // the overruns' warnings
+    hvp::testing::run([&] {
+        annotated.port.write(cam::CTRL, cam::CTRL_ENABLE);
+        waited.port.write(cam::CTRL, cam::CTRL_ENABLE);
+        // Row 0's BR, read through the registers just before and at its release time.
+        wait(annotated.sensor.pclk_time(22 * 1568ull + 1280) + sc_time(1, SC_US));
+        ASSERT_FALSE(annotated.sent.rows.empty());
+        wait(annotated.sent.rows[0].time + hold - sc_time(1, SC_NS) - sc_time_stamp());
+        EXPECT_TRUE(annotated.port.read(cam::STATUS) & cam::STATUS_BR0_FULL);
+        wait(sc_time(1, SC_NS));
+        EXPECT_FALSE(annotated.port.read(cam::STATUS) & cam::STATUS_BR0_FULL);
+        wait(annotated.frame_time() + sc_time(1, SC_US) - sc_time_stamp());
+        EXPECT_EQ(annotated.port.read(cam::OVERRUN_COUNT), 160u);
+        EXPECT_EQ(waited.port.read(cam::OVERRUN_COUNT), 160u);
+        EXPECT_EQ(annotated.port.read(cam::STATUS), waited.port.read(cam::STATUS));
+    });
+    ASSERT_EQ(taken[0].size(), 320u);
+    EXPECT_EQ(taken[0], taken[1]);
+    for (unsigned i = 0; i < taken[0].size(); ++i) EXPECT_NE(taken[0][i].second % 3, 2u) << i;
+}
+
+TEST(camera_driver, with_its_interrupt_enabled_a_later_release_drops_the_line_at_its_time) {
+    bench b("b");
+    sc_time released;
+    b.driver.on_row_ready([&](unsigned k, const hvp::camera_driver::row_info& i) {
+        if (i.row == 0) {
+            released = sc_time_stamp() + sc_time(10, SC_US);
+            b.driver.release(k, released);
+        } else {
+            b.driver.release(k);
+        }
+    });
+    hvp::testing::run([&] {
+        b.port.write(cam::CTRL, cam::CTRL_ENABLE | cam::CTRL_IRQ_EN);
+        wait(b.driver.irq.posedge_event());
+        EXPECT_EQ(sc_time_stamp(), b.sent.rows[0].time);
+        wait(b.driver.irq.negedge_event());
+        EXPECT_EQ(sc_time_stamp(), released);
+        EXPECT_EQ(b.port.read(cam::STATUS), cam::STATUS_CAPTURING);
+    });
+}
+
+TEST(camera_driver, a_release_before_the_announced_time_frees_the_br_at_once_and_once) {
+    bench b("b");
+    bool announced = false;
+    b.driver.on_row_ready([&](unsigned k, const hvp::camera_driver::row_info& i) {
+        if (i.row == 0 && !announced) {
+            announced = true;
+            b.driver.release(k, sc_time_stamp() + sc_time(10, SC_US));
+        }
+    });
+    hvp::testing::run([&] {
+        b.port.write(cam::CTRL, cam::CTRL_ENABLE);
+        while (!announced) wait(sc_time(1, SC_US));
+        EXPECT_TRUE(b.port.read(cam::STATUS) & cam::STATUS_BR0_FULL);
+        b.port.write(cam::RELEASE, 1);
+        EXPECT_FALSE(b.port.read(cam::STATUS) & cam::STATUS_BR0_FULL);
+        wait(sc_time(20, SC_US));  // the announced time passes: nothing more to give back, no warning
+        EXPECT_FALSE(b.port.read(cam::STATUS) & cam::STATUS_BR0_FULL);
+        b.port.write(cam::CTRL, 0);
+    });
+}
