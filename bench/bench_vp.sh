@@ -118,8 +118,15 @@ for (mode, name), rs in sorted(cases.items(), key=lambda c: (c[0][0] != "sequent
 for (mode, name), steady in steadies.items():
     seq = steadies.get(("sequential", name))
     if mode == "overlap" and seq:
-        ratio = statistics.median(o / s for o, s in zip(steady, seq))
-        print(f"overlap / sequential, {name}: {ratio:.3f} (median of the rounds' ratios)")
+        ratios = sorted(o / s for o, s in zip(steady, seq))
+        ratio = statistics.median(ratios)
+        # The spread says how far one run's ratio can be trusted on this host: each round's
+        # steady state is the difference of two runs, and both carry the host's noise.
+        spread = ""
+        if len(ratios) >= 4:
+            q = statistics.quantiles(ratios, n=4)
+            spread = f"; quartiles {q[0]:.3f} to {q[2]:.3f}"
+        print(f"overlap / sequential, {name}: {ratio:.3f} (median of the rounds' ratios{spread})")
 print("board: 18.57 ms of processing a stereo frame (paper); goal: steady <= 9.3 ms sequential, overlap within 10 %")
 PY
 
