@@ -58,6 +58,7 @@ void camera_driver::free_br(unsigned k) {
 void camera_driver::release(unsigned k, const sc_core::sc_time& at) {
     k &= 1;
     if (at <= sc_core::sc_time_stamp()) return release(k);
+    apply_due_releases();                              // a BR whose earlier release came due is free
     if (!info_[k].full) return release(k);             // warns: no row to give back
     if (deferred_[k] && release_at_[k] <= at) return;  // the earlier time stands
     deferred_[k] = true;

@@ -326,3 +326,24 @@ TEST(camera_driver, a_release_before_the_announced_time_frees_the_br_at_once_and
         b.port.write(cam::CTRL, 0);
     });
 }
+
+TEST(camera_driver, announcing_a_release_of_a_br_already_given_back_warns) {
+    bench b("b");
+    bool announced = false;
+    b.driver.on_row_ready([&](unsigned k, const hvp::camera_driver::row_info& i) {
+        if (i.row == 0 && !announced) {
+            announced = true;
+            b.driver.release(k, sc_time_stamp() + sc_time(10, SC_US));
+        }
+    });
+    hvp::testing::expect_reports expect;
+    hvp::testing::run([&] {
+        b.port.write(cam::CTRL, cam::CTRL_ENABLE);
+        while (!announced) wait(sc_time(1, SC_US));
+        wait(sc_time(20, SC_US));  // its time has passed: BR0 is free, though nothing looked at it
+        b.driver.release(0, sc_time_stamp() + sc_time(10, SC_US));
+        b.port.write(cam::CTRL, 0);
+    });
+    EXPECT_EQ(hvp::testing::reports().size(), 1u);
+    EXPECT_TRUE(hvp::testing::reported("release of BR0, which holds no row"));
+}
