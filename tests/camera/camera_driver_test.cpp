@@ -306,15 +306,22 @@ TEST(camera_driver, with_its_interrupt_enabled_a_later_release_drops_the_line_at
     });
 }
 
-TEST(camera_driver, a_release_before_the_announced_time_frees_the_br_at_once_and_once) {
-    bench b("b");
-    bool announced = false;
-    b.driver.on_row_ready([&](unsigned k, const hvp::camera_driver::row_info& i) {
+namespace {
+// The first row's BR (BR0) is announced free 10 us after the row arrived; `announced` then.
+void announce_release_of_first_row(bench& b, bool& announced) {
+    b.driver.on_row_ready([&b, &announced](unsigned k, const hvp::camera_driver::row_info& i) {
         if (i.row == 0 && !announced) {
             announced = true;
             b.driver.release(k, sc_time_stamp() + sc_time(10, SC_US));
         }
     });
+}
+}  // namespace
+
+TEST(camera_driver, a_release_before_the_announced_time_frees_the_br_at_once_and_once) {
+    bench b("b");
+    bool announced = false;
+    announce_release_of_first_row(b, announced);
     hvp::testing::run([&] {
         b.port.write(cam::CTRL, cam::CTRL_ENABLE);
         while (!announced) wait(sc_time(1, SC_US));
@@ -330,12 +337,7 @@ TEST(camera_driver, a_release_before_the_announced_time_frees_the_br_at_once_and
 TEST(camera_driver, announcing_a_release_of_a_br_already_given_back_warns) {
     bench b("b");
     bool announced = false;
-    b.driver.on_row_ready([&](unsigned k, const hvp::camera_driver::row_info& i) {
-        if (i.row == 0 && !announced) {
-            announced = true;
-            b.driver.release(k, sc_time_stamp() + sc_time(10, SC_US));
-        }
-    });
+    announce_release_of_first_row(b, announced);
     hvp::testing::expect_reports expect;
     hvp::testing::run([&] {
         b.port.write(cam::CTRL, cam::CTRL_ENABLE);
