@@ -1,9 +1,12 @@
 #include "options.h"
 
 #include "board_params.h"
+#include "build_info.h"
 #include "ddr2_grades.h"
 
 #include <boost/program_options.hpp>
+#include <sysc/kernel/sc_ver.h>
+#include <tlm_core/tlm_2/tlm_version.h>
 
 #include <cerrno>
 #include <cmath>
@@ -146,7 +149,7 @@ options parse_options(int argc, char** argv) {
         "Runs the virtual ML501 board: two OV7720 sensors, DDR2 behind the MIG, the Harris\n"
         "corner accelerator and the CH7301C DVI output, driven by the controller firmware.\n"
         "With no options: one stereo frame of the built-in synthetic scene.\n\nOptions");
-    d.add_options()("help,h", "show this help and exit")(
+    d.add_options()("help,h", "show this help and exit")("version", "show which build this is and exit")(
         "left", po::value(&o.left)->default_value(o.left),
         "left sensor's input: picture, pattern (img_%03d.png), folder, video, or scene:left")(
         "right", po::value(&o.right)->default_value(o.right),
@@ -200,6 +203,13 @@ options parse_options(int argc, char** argv) {
                       << "\nOutputs in the --out folder: frameNNNN/left.png and right.png (as the DVI showed\n"
                          "them), frameNNNN/corners_left.csv and corners_right.csv (row,col), report.json.\n"
                          "Exit status: 0 done, 1 the firmware or the simulation stopped with an error, 2 bad input.\n";
+            std::exit(0);
+        }
+        if (vm.count("version")) {
+            // What a bug report needs: this build (report.json's provenance says the same) and
+            // the SystemC it runs on.
+            std::cout << "harris-vp " << config::project_version() << " (" << config::git_revision() << ")\n"
+                      << "SystemC " << sc_core::sc_release() << ", TLM " << tlm::tlm_release() << "\n";
             std::exit(0);
         }
         po::notify(vm);

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -211,6 +212,22 @@ TEST(params, every_refusal_is_exit_2_and_one_line_before_anything_runs) {
     EXPECT_EQ(r.status, 2);
     EXPECT_EQ(r.err.rfind("harris-vp: --config " + bad_json.string() + ": is not valid JSON (", 0), 0u) << r.err;
     EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+}
+
+// --version names the build as report.json's provenance does, and the SystemC it runs on;
+// it prints before anything runs and writes nothing.
+TEST(params, version_names_the_build_the_report_names) {
+    const fs::path out = scratch("version_out");
+    const auto r = vp("--version --out " + out.string());
+    EXPECT_EQ(r.status, 0);
+    EXPECT_EQ(r.err, "");
+    EXPECT_FALSE(fs::exists(out));
+    const json p = report("version_scene", "")["provenance"];
+    const std::string build =
+        "harris-vp " + p["version"].get<std::string>() + " (" + p["git_revision"].get<std::string>() + ")\n";
+    EXPECT_EQ(r.out.rfind(build + "SystemC 2.3.", 0), 0u) << r.out;
+    EXPECT_NE(r.out.find(", TLM 2.0."), std::string::npos) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2) << r.out;
 }
 
 TEST(params, report_names_the_build_and_hashes_the_inputs) {
