@@ -7,6 +7,7 @@
 #include <sqlite3.h>
 #include <systemc>
 
+#include <algorithm>
 #include <filesystem>
 #include <iterator>
 #include <stdexcept>
@@ -182,9 +183,18 @@ struct run_recording::state {
     statement tx_row, ddr2_row, command_row, step_row, phase_row, accel_row, irq_row, window_row;
     window_counters windows;
     ddr2_window_feed feed;
-    ddr2_stats last_ddr2;     // the engine's counters after the last transfer
-    int64_t transaction = 0;  // the bus transaction in progress (0: none), its id
+    ddr2_stats last_ddr2;  // the engine's counters after the last transfer
+    // The bus transactions in progress, by the process that issued each. More than one is open
+    // when the MIG holds one for time order (mig.h) and another initiator's runs meanwhile, as
+    // the pipelined firmware's captures do during phases; a DDR2 transfer belongs to the one
+    // its caller opened (none: the MIG's own user-interface FIFOs).
+    std::vector<std::pair<const sc_core::sc_process_b*, int64_t>> open_transactions;
     int64_t transactions = 0;
+    int64_t open_transaction(const sc_core::sc_process_b* p) const {
+        for (const auto& [by, id] : open_transactions)
+            if (by == p) return id;
+        return 0;
+    }
     struct open_step {
         int64_t id;
         std::string name;
@@ -400,12 +410,21 @@ uint64_t run_recording::finish(uint64_t frames_done) {
     return uint64_t(std::filesystem::file_size(path, ec));
 }
 
-void run_recording::transaction_begins(int, const tlm::tlm_generic_payload&) { s_->transaction = ++s_->transactions; }
+void run_recording::transaction_begins(int, const tlm::tlm_generic_payload&) {
+    s_->open_transactions.emplace_back(sc_core::sc_get_current_process_b(), ++s_->transactions);
+}
 
 void run_recording::transaction_ends(int initiator, const hvp::bus::region* target, const tlm::tlm_generic_payload& tx,
                                      const sc_core::sc_time& begin, const sc_core::sc_time& end) {
     auto& st = *s_;
-    st.tx_row.add(st.transaction).add(initiator);
+    const sc_core::sc_process_b* by = sc_core::sc_get_current_process_b();
+    const auto open = std::find_if(st.open_transactions.begin(), st.open_transactions.end(),
+                                   [by](const auto& o) { return o.first == by; });
+    if (open == st.open_transactions.end())
+        throw std::logic_error("recording: a bus transaction ended that never began");
+    const int64_t id = open->second;
+    st.open_transactions.erase(open);
+    st.tx_row.add(id).add(initiator);
     if (target)
         st.tx_row.add(target->target);
     else
@@ -417,7 +436,6 @@ void run_recording::transaction_ends(int initiator, const hvp::bus::region* targ
         .add(ps_of(end))
         .add(response_name(tx.get_response_status()))
         .insert();
-    st.transaction = 0;
 }
 
 void run_recording::activate(unsigned bank, unsigned row, uint64_t clock) {
@@ -446,8 +464,8 @@ void run_recording::transfer(bool write, uint64_t addr, uint64_t len, uint64_t a
     const ddr2_stats& now = st.board.memory.stats();
     const ddr2_stats d = minus(now, st.last_ddr2);
     st.last_ddr2 = now;
-    if (st.transaction)
-        st.ddr2_row.add(st.transaction);
+    if (const int64_t id = st.open_transaction(sc_core::sc_get_current_process_b()))
+        st.ddr2_row.add(id);
     else
         st.ddr2_row.null();  // from the MIG's user-interface FIFOs
     st.ddr2_row.add(write ? "write" : "read")

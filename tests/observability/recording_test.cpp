@@ -147,6 +147,33 @@ TEST(recording, dedicated_run_at_another_clock_agrees_with_the_report) {
               0);
 }
 
+// The pipelined firmware: frame n + 1's capture runs during frame n's phases, so the rows,
+// the DDR2's transfers and the interrupts of frames interleave in the recording. Two
+// pictures with different corners, so that a frame's phases put under another frame show.
+TEST(recording, pipelined_run_agrees_with_the_report_and_changes_no_figure) {
+    const fs::path file = scratch("overlap.db");
+    const std::string data = "/usr/share/doc/opencv-doc/examples/data/";
+    const std::string args =
+        "--frames 3 --set fw.pipeline=overlap --left " + data + "left01.jpg --right " + data + "right02.jpg";
+    const json recorded = run_vp("orecorded", args + " --record " + file.string());
+    EXPECT_EQ(recorded, run_vp("oplain", args));
+    recording_db db(file);
+    expect_rows_add_up(db, recorded);
+    expect_ddr2_agrees(db, recorded);
+    EXPECT_EQ(db.integer("SELECT value FROM run_info WHERE key = 'frames_done'"), 3);
+    EXPECT_EQ(db.rows("SELECT value FROM config WHERE name = 'fw.pipeline'").at(0).at(0), "\"overlap\"");
+    // Six accelerator interrupts a frame, whatever runs beside them.
+    EXPECT_EQ(db.integer("SELECT COUNT(*) FROM interrupts WHERE line = 'irq_accel' AND level = 1"), 18);
+    // Captures overlap phases: some DDR2 write of the CMOD falls inside an accelerator phase.
+    EXPECT_GT(db.integer("SELECT COUNT(*) FROM transactions t JOIN initiators i ON t.initiator = i.id "
+                         "JOIN phases p ON t.begin_ps > p.begin_ps AND t.begin_ps < p.end_ps "
+                         "WHERE i.name = 'cmod' AND t.command = 'write'"),
+              0);
+    EXPECT_EQ(db.integer("SELECT COUNT(*) FROM steps c JOIN steps p ON c.parent = p.id "
+                         "WHERE c.begin_ps < p.begin_ps OR c.end_ps > p.end_ps"),
+              0);
+}
+
 TEST(recording, a_file_that_cannot_be_written_is_refused_before_the_run) {
     for (const fs::path& bad : {scratch("no-such-folder") / "r.db", scratch("a-folder")}) {
         fs::create_directories(scratch("a-folder"));
