@@ -44,6 +44,7 @@ public:
     void on_log(std::function<void(fw::hal::level, const std::string&)> fn) { log_ = std::move(fn); }
     // The firmware's steps (fw::hal::step) go to this; none by default.
     void on_step(std::function<void(const std::string&, bool)> fn) { step_ = std::move(fn); }
+    void on_work(std::function<void(const std::string&, uint32_t)> fn) { work_ = std::move(fn); }
 
 private:
     void thread();
@@ -67,6 +68,10 @@ private:
         sync();
         if (step_) step_(name, begin);
     }
+    void work_begins(const std::string& name, uint32_t frame) override {
+        sync();
+        if (work_) work_(name, frame);
+    }
     // Waits out the time the program's DDR2 accesses ran ahead (ahead_), before anything that
     // others could see: a register or BR access, an interrupt wait, the time, a message, a step.
     void sync();
@@ -82,6 +87,7 @@ private:
     sc_core::sc_time ahead_ = sc_core::SC_ZERO_TIME;
     std::function<void(fw::hal::level, const std::string&)> log_;
     std::function<void(const std::string&, bool)> step_;
+    std::function<void(const std::string&, uint32_t)> work_;
     struct named_region {
         std::string name;
         uint64_t base, size;

@@ -171,12 +171,28 @@ int sc_main(int argc, char** argv) {
             if (recording) recording->row_done(r);
             if (timeline) timeline->row_done(r);
         });
-    if (timeline || recording || !o.trace.empty())
+    if (timeline || recording || !o.trace.empty()) {
         board.cpu.on_step([&](const std::string& name, bool begin) {
             if (timeline) timeline->step(name, begin);
             if (signals) signals->step(name, begin);
             if (recording) recording->step(name, begin);
         });
+        // The CMOD's and the display's work, from the firmware's command to the device's end.
+        board.cpu.on_work([&](const std::string& name, uint32_t frame) {
+            if (timeline) timeline->work_begins(name, frame);
+            if (signals) signals->work_begins(name);
+            if (recording) recording->work_begins(name, frame);
+        });
+        board.cmod.on_done([&](uint32_t done_bit) {
+            if (timeline) timeline->cmod_done(done_bit);
+            if (signals) signals->cmod_done(done_bit);
+            if (recording) recording->cmod_done(done_bit);
+        });
+        board.display.on_present_done([&](uint32_t tag, bool) {
+            if (timeline) timeline->present_done(tag);
+            if (recording) recording->present_done(tag);
+        });
+    }
     hvp::app::ddr2_fanout ddr2_watchers;
     if (recording) ddr2_watchers.add(recording.get());
 

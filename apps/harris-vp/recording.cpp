@@ -1,6 +1,7 @@
 #include "recording.h"
 
 #include "harris_accel.h"
+#include "hvp/hw/cmod_regs.h"
 #include "ml501_board.h"
 #include "timeline.h"  // irq_line_names, watch_irq_lines
 
@@ -201,6 +202,19 @@ struct run_recording::state {
         uint64_t begin;
     };
     std::vector<open_step> steps;
+    // Work the pipelined firmware handed a device: capture, copy, present (at most one each).
+    struct open_work {
+        int64_t id = 0, frame = 0;
+        std::string name;
+        uint64_t begin = 0;
+    };
+    open_work work[3];
+    void end_work(int k, uint64_t t) {
+        open_work& w = work[k];
+        if (!w.id) return;  // nothing handed over: the sequential firmware's work is in its steps
+        step_row.add(w.id).null().add(w.frame).add(w.name).add(w.begin).add(t).insert();
+        w.id = 0;
+    }
     int64_t step_ids = 0, frame = -1;
     int64_t phase_id = 0;
     uint32_t phase = 0, image = 0;
@@ -335,6 +349,21 @@ void run_recording::step(const std::string& name, bool begin) {
         st.step_row.add(st.frame);
     st.step_row.add(s.name).add(s.begin).add(t).insert();
 }
+
+namespace {
+enum work_kind { capture_work, copy_work, present_work };
+}
+
+void run_recording::work_begins(const std::string& name, uint32_t frame) {
+    const int k = name == "capture" ? capture_work : name.rfind("blit ", 0) == 0 ? copy_work : present_work;
+    s_->work[k] = {++s_->step_ids, int64_t(frame), name, now_ps()};
+}
+
+void run_recording::cmod_done(uint32_t done_bit) {
+    s_->end_work(done_bit == hvp::cmod_regs::STATUS_DONE_CAPTURE ? capture_work : copy_work, now_ps());
+}
+
+void run_recording::present_done(uint32_t) { s_->end_work(present_work, now_ps()); }
 
 void run_recording::phase_started(uint32_t phase, uint32_t image) {
     s_->phase = phase & 3;

@@ -45,6 +45,11 @@ public:
 
     // The hooks main passes on: the firmware's steps, the accelerator's phases and rows.
     void step(const std::string& name, bool begin);
+    // The pipelined firmware's captures, copies and presents (fw::hal::work_begins), until
+    // the CMOD's or the display's done hook: steps of their own, with no parent.
+    void work_begins(const std::string& name, uint32_t frame);
+    void cmod_done(uint32_t done_bit);
+    void present_done(uint32_t tag);
     void phase_started(uint32_t phase, uint32_t image);
     void row_done(const hvp::row_span& row);
     void phase_done(const hvp::phase_stats& st);

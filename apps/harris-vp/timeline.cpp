@@ -1,5 +1,6 @@
 #include "timeline.h"
 
+#include "hvp/hw/cmod_regs.h"
 #include "ml501_board.h"
 #include "row_scheduler.h"
 
@@ -47,10 +48,11 @@ void trace_event_writer::event(const std::string& body) {
     first_ = false;
 }
 
-void trace_event_writer::name_track(int tid, const std::string& name) {
+void trace_event_writer::name_track(int tid, const std::string& name, int sort) {
     const std::string t = std::to_string(tid);
     event(R"("ph":"M","pid":1,"tid":)" + t + R"(,"name":"thread_name","args":{"name":)" + quoted(name) + "}");
-    event(R"("ph":"M","pid":1,"tid":)" + t + R"(,"name":"thread_sort_index","args":{"sort_index":)" + t + "}");
+    event(R"("ph":"M","pid":1,"tid":)" + t + R"(,"name":"thread_sort_index","args":{"sort_index":)" +
+          std::to_string(sort < 0 ? tid : sort) + "}");
 }
 
 void trace_event_writer::begin(int tid, const std::string& name, uint64_t ps) {
@@ -103,7 +105,7 @@ uint64_t trace_event_writer::finish(uint64_t ps) {
 
 namespace {
 
-enum track : int { firmware = 1, accelerator, cmod, display, interrupts, accelerator_rows };
+enum track : int { firmware = 1, accelerator, cmod, display, interrupts, accelerator_rows, cmod_copies };
 
 bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
@@ -118,7 +120,8 @@ struct board_timeline::state {
     bool irq_high[hvp::board::IRQ_COUNT] = {};
     const bool rows;
     uint64_t phase_begin = 0, clock_ps;
-    std::string phase;  // "SOGP left", for the rows' names
+    std::string phase;           // "SOGP left", for the rows' names
+    int64_t capture_frame = -1;  // the frame of the capture in progress, for its flow's start
 
     state(const std::string& path, hvp::ml501_board& b, bool with_rows)
         : w(path), board(b), rows(with_rows), clock_ps(uint64_t(b.clock_period().to_seconds() * 1e12 + 0.5)) {}
@@ -148,49 +151,52 @@ struct board_timeline::state {
         if (begin) {
             if (starts_with(name, "frame ")) frame = std::stoll(name.substr(6));
             w.begin(firmware, name, t);
-            // The CMOD and the display work from the firmware's command to their interrupt.
-            if (name == "capture")
-                w.begin(cmod, "capture frame " + std::to_string(frame), t);
-            else if (starts_with(name, "blit "))
-                w.begin(cmod, name, t);
-            else if (starts_with(name, "present "))
-                w.begin(display, name + " frame " + std::to_string(frame), t);
+            if (frame >= 0) work_begins(name, uint32_t(frame), t);
             return;
         }
-        if (name == "capture") flow_point('s', firmware, t);
-        if (name == "present right") flow_point('f', firmware, t);
         w.end(firmware, t);
     }
 
+    // The CMOD and the display work from the firmware's command to their done hooks: the
+    // sequential firmware's steps of those names, the pipelined firmware's work_begins.
+    void work_begins(const std::string& name, uint32_t f, uint64_t t) {
+        if (name == "capture") {
+            capture_frame = f;
+            w.begin(cmod, "capture frame " + std::to_string(f), t);
+        } else if (starts_with(name, "blit ")) {
+            w.begin(cmod_copies, name + " frame " + std::to_string(f), t);
+        } else if (starts_with(name, "present ")) {
+            w.begin(display, name + " frame " + std::to_string(f), t);
+        }
+    }
+
     // A frame's flow point inside the innermost open slice of `tid`, which ends at `t`.
-    void flow_point(char ph, int tid, uint64_t t);
+    void flow_point(char ph, int tid, uint64_t t) { flow_point(ph, tid, t, frame); }
+    void flow_point(char ph, int tid, uint64_t t, int64_t of_frame);
 
     void irq_changed() {
         const uint64_t t = now();
         for (unsigned i = 0; i < hvp::board::IRQ_COUNT; ++i) {
             const bool high = board.irq_lines[i]->read();
-            if (high && !irq_high[i]) {
-                w.instant(interrupts, irq_line_names[i], t);
-                if (i == hvp::board::IRQ_CMOD) w.end(cmod, t);
-                if (i == hvp::board::IRQ_DISPLAY) w.end(display, t);
-            }
+            if (high && !irq_high[i]) w.instant(interrupts, irq_line_names[i], t);
             irq_high[i] = high;
         }
     }
 };
 
 // Midway through the slice, so that the flow binds to it and to none of its neighbours.
-void board_timeline::state::flow_point(char ph, int tid, uint64_t t) {
-    if (frame < 0 || !w.open(tid)) return;
+void board_timeline::state::flow_point(char ph, int tid, uint64_t t, int64_t of_frame) {
+    if (of_frame < 0 || !w.open(tid)) return;
     const uint64_t since = w.open_since(tid);
-    w.flow(ph, uint64_t(frame) + 1, tid, since + (t - since) / 2);
+    w.flow(ph, uint64_t(of_frame) + 1, tid, since + (t - since) / 2);
 }
 
 board_timeline::board_timeline(const std::string& path, hvp::ml501_board& board, bool rows)
     : s_(std::make_unique<state>(path, board, rows)) {
     s_->w.name_track(firmware, "controller: firmware steps");
     s_->w.name_track(accelerator, "Harris accelerator: phases");
-    s_->w.name_track(cmod, "CMOD: captures and blits");
+    s_->w.name_track(cmod, "CMOD: captures");
+    s_->w.name_track(cmod_copies, "CMOD: frame-buffer copies", cmod);
     s_->w.name_track(display, "display: presents");
     s_->w.name_track(interrupts, "interrupt lines");
     if (rows) s_->w.name_track(accelerator_rows, "Harris accelerator: rows");
@@ -209,6 +215,26 @@ void watch_irq_lines(hvp::ml501_board& board, const char* name, std::function<vo
 board_timeline::~board_timeline() = default;
 
 void board_timeline::step(const std::string& name, bool begin) { s_->step(name, begin); }
+
+void board_timeline::work_begins(const std::string& name, uint32_t frame) {
+    const uint64_t t = state::now();
+    s_->sample_ddr2(t);
+    s_->work_begins(name, frame, t);
+}
+
+// A frame's flow starts in its capture and ends in the present of its right image.
+void board_timeline::cmod_done(uint32_t done_bit) {
+    const uint64_t t = state::now();
+    const int tid = done_bit == hvp::cmod_regs::STATUS_DONE_CAPTURE ? cmod : cmod_copies;
+    if (tid == cmod) s_->flow_point('s', cmod, t, s_->capture_frame);
+    s_->w.end(tid, t);
+}
+
+void board_timeline::present_done(uint32_t tag) {
+    const uint64_t t = state::now();
+    if (tag % 2 == 1) s_->flow_point('f', display, t, int64_t(tag / 2));
+    s_->w.end(display, t);
+}
 
 void board_timeline::phase_started(uint32_t phase, uint32_t image) {
     static const char* const phase_name[4] = {"SOGP", "CM", "NMS", "SOGP+CM+NMS"};

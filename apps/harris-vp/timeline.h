@@ -1,7 +1,8 @@
 // harris-vp --timeline FILE.json: the run over simulated time as Chrome's trace-event
 // JSON (its "JSON Object Format"), which ui.perfetto.dev and chrome://tracing open.
 // One track per model and initiator: the firmware's steps on the controller's track,
-// the accelerator's phases, the CMOD's captures and blits, the display's presents, the
+// the accelerator's phases, the CMOD's captures and its frame-buffer copies (two tracks:
+// the pipelined firmware copies one frame while the next is captured), the display's presents, the
 // interrupt lines as instants; counters for the DDR2's bandwidth and the accelerator's
 // occupancy; a flow per frame from its capture through its phases to its present.
 // docs/observability.md says how to read it.
@@ -42,7 +43,8 @@ public:
     // Throws std::runtime_error naming the file if it cannot be created.
     explicit trace_event_writer(const std::string& path);
     ~trace_event_writer();
-    void name_track(int tid, const std::string& name);
+    // `sort`: where the track is listed (default: by its number).
+    void name_track(int tid, const std::string& name, int sort = -1);
     void begin(int tid, const std::string& name, uint64_t ps);
     // Closes the track's innermost open slice as a complete event ("X"), with `args`
     // (a JSON object's text, or empty).
@@ -81,6 +83,11 @@ public:
     board_timeline(const std::string& path, hvp::ml501_board& board, bool rows = false);
     ~board_timeline();
     void step(const std::string& name, bool begin);
+    // The pipelined firmware's captures, copies and presents (fw::hal::work_begins).
+    void work_begins(const std::string& name, uint32_t frame);
+    // The CMOD's and the display's done hooks: where their slices end.
+    void cmod_done(uint32_t done_bit);
+    void present_done(uint32_t tag);
     void phase_started(uint32_t phase, uint32_t image);
     // One of the phase's rows (the accelerator's on_row hook), when the timeline has rows.
     void row_done(const hvp::row_span& row);

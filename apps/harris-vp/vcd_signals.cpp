@@ -1,5 +1,6 @@
 #include "vcd_signals.h"
 
+#include "hvp/hw/cmod_regs.h"
 #include "ml501_board.h"
 
 namespace hvp::app {
@@ -17,6 +18,8 @@ vcd_signals::vcd_signals(sc_core::sc_trace_file* tf, hvp::ml501_board& board, ui
       accel_phase_("trace_accel_phase"),
       accel_image_("trace_accel_image"),
       cmod_state_("trace_cmod_state"),
+      cmod_capturing_("trace_cmod_capturing"),
+      cmod_blitting_("trace_cmod_blitting"),
       vsync_{signal<bool>("trace_vsync_left"), signal<bool>("trace_vsync_right")},
       camera_rows_{signal<uint32_t>("trace_rows_left"), signal<uint32_t>("trace_rows_right")},
       ddr2_read_mb_s_("trace_ddr2_read_mb_s"),
@@ -29,7 +32,9 @@ vcd_signals::vcd_signals(sc_core::sc_trace_file* tf, hvp::ml501_board& board, ui
     sc_trace(tf, accel_image_, "accel_image");  // 0 left, 1 right
     static const char* const module[3] = {"sogp_busy", "cm_busy", "nms_busy"};
     for (int m = 0; m < 3; ++m) sc_trace(tf, module_busy_[m], module[m]);
-    sc_trace(tf, cmod_state_, "cmod_state");  // 0 idle, 1 capturing, 2 blitting
+    sc_trace(tf, cmod_state_, "cmod_state");  // 0 idle, 1 capturing, 2 blitting (a copy first)
+    sc_trace(tf, cmod_capturing_, "cmod_capturing");
+    sc_trace(tf, cmod_blitting_, "cmod_blitting");
     static const char* const vsync[2] = {"vsync_left", "vsync_right"};
     static const char* const rows[2] = {"rows_left", "rows_right"};
     for (unsigned c = 0; c < 2; ++c) {
@@ -47,9 +52,6 @@ vcd_signals::vcd_signals(sc_core::sc_trace_file* tf, hvp::ml501_board& board, ui
         opts.set_sensitivity(&e);
         sc_core::sc_spawn(std::move(fn), name, &opts);
     };
-    // The CMOD is done at its interrupt.
-    method(board.irq_lines[hvp::board::IRQ_CMOD]->posedge_event(), "trace_cmod_done",
-           [this] { cmod_state_.write(idle); });
     method(vsync_end_[0], "trace_vsync_left_end", [this] { vsync_[0].write(false); });
     method(vsync_end_[1], "trace_vsync_right_end", [this] { vsync_[1].write(false); });
     board.sensor_left.on_output([this](uint64_t, unsigned r) { sensor_output(0, r); });
@@ -92,9 +94,27 @@ void vcd_signals::phase_done() {
 }
 
 void vcd_signals::step(const std::string& name, bool begin) {
-    if (!begin) return;
-    if (name == "capture") cmod_state_.write(capturing);
-    if (name.rfind("blit ", 0) == 0) cmod_state_.write(blitting);
+    if (begin) work_begins(name);
+}
+
+void vcd_signals::work_begins(const std::string& name) {
+    if (name == "capture") show_cmod_state(true, blitting_);
+    if (name.rfind("blit ", 0) == 0) show_cmod_state(capturing_, true);
+}
+
+void vcd_signals::cmod_done(uint32_t done_bit) {
+    if (done_bit == hvp::cmod_regs::STATUS_DONE_CAPTURE)
+        show_cmod_state(false, blitting_);
+    else
+        show_cmod_state(capturing_, false);
+}
+
+void vcd_signals::show_cmod_state(bool capture, bool blit) {
+    capturing_ = capture;
+    blitting_ = blit;
+    cmod_capturing_.write(capture);
+    cmod_blitting_.write(blit);
+    cmod_state_.write(blit ? blitting : capture ? capturing : idle);
 }
 
 }  // namespace hvp::app

@@ -23,8 +23,13 @@ public:
     vcd_signals(sc_core::sc_trace_file* tf, hvp::ml501_board& board, uint64_t window_ps);
     void phase_started(uint32_t phase, uint32_t image);
     void phase_done();
-    // The firmware's steps: a capture or a blit sets the CMOD's state, its interrupt clears it.
+    // A capture or a frame-buffer copy begins at the firmware's step of that name (the
+    // sequential firmware) or its work_begins (the pipelined one) and ends at the CMOD's done
+    // hook. The two can run at once in the pipelined firmware: cmod_capturing and
+    // cmod_blitting show each, cmod_state the copy first.
     void step(const std::string& name, bool begin);
+    void work_begins(const std::string& name);
+    void cmod_done(uint32_t done_bit);
     // What the bandwidth signals are made from: main makes it an observer of the DDR2 engine.
     hvp::ddr2_observer& ddr2_feed() { return feed_; }
 
@@ -35,10 +40,13 @@ private:
     using signal = sc_core::sc_signal<T, sc_core::SC_MANY_WRITERS>;
     void sensor_output(unsigned camera, unsigned rows);
     void window_thread();
+    void show_cmod_state(bool capture, bool blit);
 
     hvp::ml501_board& board_;
     signal<bool> accel_busy_, module_busy_[3];
     signal<uint32_t> accel_phase_, accel_image_, cmod_state_;
+    signal<bool> cmod_capturing_, cmod_blitting_;
+    bool capturing_ = false, blitting_ = false;  // what those signals are being set to
     signal<bool> vsync_[2];
     signal<uint32_t> camera_rows_[2];
     signal<double> ddr2_read_mb_s_, ddr2_write_mb_s_, ddr2_utilisation_;

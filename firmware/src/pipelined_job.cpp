@@ -132,6 +132,7 @@ void pipelined_job::arm(uint32_t frame) {
     set_capture(image_set[frame & 1]);
     hal_.write32(cmod.base + STATUS, STATUS_DONE_CAPTURE);
     hal_.write32(cmod.base + CTRL, CTRL_CAPTURE | CTRL_IRQ_EN | CTRL_DISCARD_IDLE);
+    hal_.work_begins("capture", frame);
     for (unsigned cam = 0; cam < 2; ++cam) hal_.write32(camera_base[cam] + camera_regs::OVERRUN_COUNT, 0);
     armed_ = frame;
     if (drivers_on_) return;
@@ -152,6 +153,7 @@ void pipelined_job::blit(uint32_t frame, unsigned image) {
     set_blit(image);
     blit_done_ = false;
     hal_.write32(cmod.base + CTRL, CTRL_BLIT | CTRL_IRQ_EN | CTRL_DISCARD_IDLE);
+    hal_.work_begins(std::string("blit ") + side_name[image], frame);
     wait_until([this] { return blit_done_; }, blit_timeout_us, what + ": frame buffer copy");
 }
 
@@ -186,6 +188,7 @@ void pipelined_job::present(unsigned image) {
     hal_.write32(display.base + dr::PIXCLK_KHZ, dr::default_pixclk_khz);
     hal_.write32(display.base + dr::CTRL, dr::CTRL_ENABLE | dr::CTRL_IRQ_EN);
     hal_.write32(display.base + dr::PRESENT, showing_.frame * 2 + image);
+    hal_.work_begins(std::string("present ") + side_name[image], showing_.frame);
 }
 
 void pipelined_job::run(const std::function<void(const frame_result&)>& on_frame) {

@@ -107,6 +107,7 @@ void cmod_datapath::retire() {
         status_ = (status_ & ~STATUS_CAPTURING) | STATUS_DONE_CAPTURE;
         capture_clocks_ = uint64_t((now - capture_start_) / clock_period());
         ++captures_;
+        if (on_done_) on_done_(STATUS_DONE_CAPTURE);
     }
 }
 
@@ -258,6 +259,7 @@ void cmod_datapath::blit_thread() {
         wait(t - sc_time_stamp());
         status_ &= ~STATUS_BLITTING;
         if (ok) status_ |= STATUS_DONE_BLIT;
+        if (ok && on_done_) on_done_(STATUS_DONE_BLIT);
     }
 }
 

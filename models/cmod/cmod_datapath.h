@@ -16,6 +16,7 @@
 #include <tlm_utils/simple_initiator_socket.h>
 
 #include <deque>
+#include <functional>
 
 namespace hvp {
 
@@ -41,6 +42,10 @@ public:
     // The most camera rows whose DDR2 writes were unfinished at once (1: each was
     // written before the next arrived; more: the DDR2 kept the capture waiting).
     uint64_t row_queue_max() const { return row_queue_max_; }
+    // Called as a capture or a frame-buffer copy is done, with the STATUS bit it sets
+    // (STATUS_DONE_CAPTURE or STATUS_DONE_BLIT): for timelines, which show that work from the
+    // firmware's command to its end even when the firmware is busy with something else then.
+    void on_done(std::function<void(uint32_t done_bit)> fn) { on_done_ = std::move(fn); }
 
 private:
     struct pending_row {
@@ -79,6 +84,7 @@ private:
     bool armed_[2] = {false, false}, started_[2] = {false, false};
     sc_core::sc_time capture_start_;
     uint64_t capture_clocks_ = 0, captures_ = 0, capture_bytes_ = 0, blit_bytes_ = 0, row_queue_max_ = 0;
+    std::function<void(uint32_t)> on_done_;
 
     // Registers (cmod_regs.h). CTRL.CAPTURE and BLIT are strobes: write_ctrl() acts on them.
     reg32 ctrl_{*this,

@@ -128,12 +128,14 @@ void display_controller::run() {
         ++scans_;
         if (present) {
             presenting_ = false;
-            if (ok && encoder_.present_swap(img, pixel_hz, tag)) {
+            const bool shown = ok && encoder_.present_swap(img, pixel_hz, tag);
+            if (shown) {
                 ++presented_;
                 status_ |= STATUS_PRESENTED;
             } else {
                 status_ |= STATUS_REFUSED;
             }
+            if (on_present_done_) on_present_done_(tag, shown);
         }
     }
 }

@@ -16,6 +16,8 @@
 
 #include <tlm_utils/simple_initiator_socket.h>
 
+#include <functional>
+
 namespace hvp {
 
 class display_controller : public register_device {
@@ -31,6 +33,10 @@ public:
     static sc_core::sc_time pixel_time(uint64_t n, uint32_t pixclk_khz);
     uint32_t status() const;
     uint64_t scans() const { return scans_; }
+    // Called as a present's scan ends, with the PRESENT tag the firmware gave it and whether
+    // the encoder showed it (STATUS_PRESENTED) or refused it: for timelines, which show a
+    // present from the firmware's command to here.
+    void on_present_done(std::function<void(uint32_t tag, bool shown)> fn) { on_present_done_ = std::move(fn); }
 
 private:
     void run();  // SC_THREAD: one refresh per iteration
@@ -47,6 +53,7 @@ private:
     bool refresh_always_;
     bool pending_ = false, presenting_ = false, scanning_ = false;
     uint64_t scans_ = 0, presented_ = 0;
+    std::function<void(uint32_t, bool)> on_present_done_;
     harris::image555 img_;
     // When the last row read's data is all in (read_row does not wait for it): the scan
     // waits once a row, for that and the next row's time together, so that the display

@@ -110,9 +110,19 @@ void expect_nested(const run& v) {
 // Every flow starts once, ends once, and has a step on each of the frame's phases.
 void expect_flows(const run& v, size_t frames, size_t phases_per_frame) {
     std::map<uint64_t, std::string> kinds;
+    std::map<uint64_t, std::vector<std::pair<uint64_t, char>>> points;  // by flow: time, kind
     for (const auto& e : events(v)) {
         const std::string ph = e.at("ph");
-        if (ph == "s" || ph == "t" || ph == "f") kinds[e.at("id")] += ph;
+        if (ph == "s" || ph == "t" || ph == "f") {
+            kinds[e.at("id")] += ph;
+            points[e.at("id")].push_back({ps(e.at("ts")), ph[0]});
+        }
+    }
+    // In time, a flow runs from its capture through its phases to its present.
+    for (auto& [id, p] : points) {
+        std::sort(p.begin(), p.end());
+        EXPECT_EQ(p.front().second, 's') << "flow " << id;
+        EXPECT_EQ(p.back().second, 'f') << "flow " << id;
     }
     EXPECT_EQ(kinds.size(), frames);
     for (const auto& [id, k] : kinds) {
@@ -150,6 +160,30 @@ void expect_phase_clocks(const run& v) {
     EXPECT_GT(slices, 0u);
 }
 
+// The CMOD's captures and copies and the display's presents on their tracks: one capture,
+// two copies and two presents a frame, named by frame and image.
+void expect_device_work(const run& v, unsigned frames) {
+    std::multiset<std::string> captures, copies, presents;
+    for (const auto& e : of_kind(v, "X")) {
+        const std::string name = e.at("name");
+        if (e.at("tid") == 3) captures.insert(name);
+        if (e.at("tid") == 7) copies.insert(name);
+        if (e.at("tid") == 4) presents.insert(name);
+    }
+    std::multiset<std::string> want_captures, want_copies, want_presents;
+    for (unsigned f = 0; f < frames; ++f) {
+        const std::string n = " frame " + std::to_string(f);
+        want_captures.insert("capture" + n);
+        for (const char* side : {"left", "right"}) {
+            want_copies.insert(std::string("blit ") + side + n);
+            want_presents.insert(std::string("present ") + side + n);
+        }
+    }
+    EXPECT_EQ(captures, want_captures);
+    EXPECT_EQ(copies, want_copies);
+    EXPECT_EQ(presents, want_presents);
+}
+
 json without_wall_time(json r) {
     r.erase("wall_seconds");
     return r;
@@ -173,7 +207,10 @@ TEST(timeline, shared_run_loads_nests_flows_and_keeps_the_report) {
     for (const char* s : {"bring-up", "frame 0", "frame 1", "capture", "SOGP left", "CM right", "NMS left",
                           "coordinates right", "blit left", "marks right", "present right"})
         EXPECT_TRUE(steps.count(s)) << s;
-    EXPECT_EQ(tracks.size(), 5u);
+    EXPECT_EQ(tracks,
+              (std::set<std::string>{"controller: firmware steps", "Harris accelerator: phases", "CMOD: captures",
+                                     "CMOD: frame-buffer copies", "display: presents", "interrupt lines"}));
+    expect_device_work(traced, 2);
     for (const char* i : {"irq_accel", "irq_cmod", "irq_display", "irq_sccb_left", "irq_i2c_dvi"})
         EXPECT_TRUE(irqs.count(i)) << i;
     // Six accelerator interrupts a frame: one per phase.
@@ -195,6 +232,37 @@ TEST(timeline, dedicated_run_at_another_clock_has_exact_phase_clocks) {
     expect_flows(traced, 1, 2);  // the one combined phase on each image
     expect_phase_clocks(traced);
     EXPECT_EQ(without_wall_time(traced.report), without_wall_time(plain.report));
+}
+
+// The pipelined firmware: frame n + 1's capture runs on the CMOD's track during frame n's
+// phases and the display shows frame n - 1 meanwhile, so tracks are busy at once and flows
+// cross. Two pictures with different corners, so that a phase under the wrong frame shows.
+TEST(timeline, pipelined_run_nests_flows_and_keeps_the_report) {
+    const std::string data = "/usr/share/doc/opencv-doc/examples/data/";
+    const std::string args =
+        "--frames 3 --set fw.pipeline=overlap --left " + data + "left01.jpg --right " + data + "right02.jpg";
+    const run plain = run_vp("oplain", args, false), traced = run_vp("otraced", args, true);
+    expect_well_formed(traced);
+    expect_nested(traced);
+    expect_flows(traced, 3, 6);
+    expect_phase_clocks(traced);
+    expect_device_work(traced, 3);
+    EXPECT_EQ(without_wall_time(traced.report), without_wall_time(plain.report));
+    EXPECT_EQ(std::count_if(events(traced).begin(), events(traced).end(),
+                            [](const json& e) { return e.at("ph") == "i" && e.at("name") == "irq_accel"; }),
+              18);
+    // Some capture slice of the CMOD's track runs while an accelerator phase does.
+    std::vector<std::pair<uint64_t, uint64_t>> phases, captures;
+    for (const auto& e : of_kind(traced, "X")) {
+        const std::pair<uint64_t, uint64_t> span{ps(e.at("ts")), ps(e.at("ts")) + ps(e.at("dur"))};
+        if (e.at("tid") == 2) phases.push_back(span);
+        if (e.at("tid") == 3 && e.at("name").get<std::string>().rfind("capture", 0) == 0) captures.push_back(span);
+    }
+    ASSERT_FALSE(captures.empty());
+    EXPECT_TRUE(std::any_of(captures.begin(), captures.end(), [&](const auto& c) {
+        return std::any_of(phases.begin(), phases.end(),
+                           [&](const auto& p) { return c.first < p.second && p.first < c.second; });
+    }));
 }
 
 // --timeline-rows: a slice per accelerator row on a track of its own, inside its phase,
@@ -252,13 +320,8 @@ TEST(timeline, a_file_that_cannot_be_written_is_refused_before_the_run) {
 
 // --trace's signals beside the interrupt lines: the VCD declares them, and they change
 // as the run goes (the accelerator busy once per phase, the CMOD capturing and blitting).
-TEST(vcd, trace_has_the_accelerator_and_cmod_signals_and_keeps_the_report) {
-    const fs::path vcd = scratch("signals.vcd");
-    const run plain = run_vp("vplain", "--frames 2", false);
-    const run traced = run_vp("vtraced", "--frames 2 --trace " + vcd.string(), false);
-    EXPECT_EQ(without_wall_time(traced.report), without_wall_time(plain.report));
-    const std::string text = slurp(vcd);
-    // "$var wire 1 aaaai accel_busy $end": the name's identifier code.
+// "$var wire 1 aaaai accel_busy $end": each name's identifier code.
+std::map<std::string, std::string> vcd_codes(const std::string& text) {
     std::map<std::string, std::string> code;
     for (size_t at = text.find("$var"); at != std::string::npos; at = text.find("$var", at + 1)) {
         std::istringstream line(text.substr(at, text.find("$end", at) - at));
@@ -266,22 +329,39 @@ TEST(vcd, trace_has_the_accelerator_and_cmod_signals_and_keeps_the_report) {
         line >> var >> kind >> width >> id >> name;
         code[name] = id;
     }
+    return code;
+}
+
+// Value changes of `name` to `value`: "1<id>" for a bit, "b10 <id>" for a vector.
+size_t vcd_changes_to(const std::string& text, std::map<std::string, std::string>& code, const std::string& value,
+                      const std::string& name) {
+    const std::string scalar = "\n" + value + code[name] + "\n", vector = "\nb" + value + " " + code[name] + "\n";
+    size_t n = 0;
+    for (const std::string& pat : {scalar, vector})
+        for (size_t at = text.find(pat); at != std::string::npos; at = text.find(pat, at + 1)) ++n;
+    return n;
+}
+
+TEST(vcd, trace_has_the_accelerator_and_cmod_signals_and_keeps_the_report) {
+    const fs::path vcd = scratch("signals.vcd");
+    const run plain = run_vp("vplain", "--frames 2", false);
+    const run traced = run_vp("vtraced", "--frames 2 --trace " + vcd.string(), false);
+    EXPECT_EQ(without_wall_time(traced.report), without_wall_time(plain.report));
+    const std::string text = slurp(vcd);
+    std::map<std::string, std::string> code = vcd_codes(text);
     for (const char* n : {"irq_accel", "accel_busy", "accel_phase", "accel_image", "sogp_busy", "cm_busy", "nms_busy",
-                          "cmod_state", "vsync_left", "vsync_right", "rows_left", "rows_right", "ddr2_read_mb_s",
-                          "ddr2_write_mb_s", "ddr2_utilisation"})
+                          "cmod_state", "cmod_capturing", "cmod_blitting", "vsync_left", "vsync_right", "rows_left",
+                          "rows_right", "ddr2_read_mb_s", "ddr2_write_mb_s", "ddr2_utilisation"})
         ASSERT_TRUE(code.count(n)) << n << " is not in the VCD";
-    // Value changes: "1<id>" for a bit, "b10 <id>" for a vector.
     auto changes_to = [&](const std::string& value, const std::string& name) {
-        const std::string scalar = "\n" + value + code[name] + "\n", vector = "\nb" + value + " " + code[name] + "\n";
-        size_t n = 0;
-        for (const std::string& pat : {scalar, vector})
-            for (size_t at = text.find(pat); at != std::string::npos; at = text.find(pat, at + 1)) ++n;
-        return n;
+        return vcd_changes_to(text, code, value, name);
     };
     EXPECT_EQ(changes_to("1", "accel_busy"), 12u) << "six phases a frame";
     EXPECT_EQ(changes_to("1", "sogp_busy"), 4u) << "SOGP on both images of both frames";
     EXPECT_EQ(changes_to("1", "cmod_state"), 2u) << "a capture a frame";
     EXPECT_EQ(changes_to("10", "cmod_state"), 4u) << "two blits a frame";
+    EXPECT_EQ(changes_to("1", "cmod_capturing"), 2u);
+    EXPECT_EQ(changes_to("1", "cmod_blitting"), 4u);
     EXPECT_EQ(changes_to("10", "accel_phase"), 2u) << "NMS once a frame after CM";
     // Each camera: row by row from 1 to 480 in every frame it sends rows for (the two
     // captured at least), and VSYNC rises at every frame it sends and falls 4 lines later
@@ -305,6 +385,34 @@ TEST(vcd, trace_has_the_accelerator_and_cmod_signals_and_keeps_the_report) {
         }
     }
     EXPECT_GT(reals, 100u) << "windows of 10 us over two frames' processing";
+}
+
+// The pipelined firmware copies frame n's images while frame n + 1 is captured: each has a
+// signal of its own, and both show every capture and every copy.
+TEST(vcd, pipelined_trace_shows_captures_and_copies_at_once) {
+    const fs::path vcd = scratch("pipelined.vcd");
+    const std::string data = "/usr/share/doc/opencv-doc/examples/data/";
+    const std::string args =
+        "--frames 3 --set fw.pipeline=overlap --left " + data + "left01.jpg --right " + data + "right02.jpg";
+    const run plain = run_vp("pvplain", args, false);
+    const run traced = run_vp("pvtraced", args + " --trace " + vcd.string(), false);
+    EXPECT_EQ(without_wall_time(traced.report), without_wall_time(plain.report));
+    const std::string text = slurp(vcd);
+    auto code = vcd_codes(text);
+    EXPECT_EQ(vcd_changes_to(text, code, "1", "cmod_capturing"), 3u) << "a capture a frame";
+    EXPECT_EQ(vcd_changes_to(text, code, "1", "cmod_blitting"), 6u) << "two copies a frame";
+    EXPECT_EQ(vcd_changes_to(text, code, "10", "cmod_state"), 6u) << "a copy shows before a capture";
+    // Some time step where a copy begins while a capture runs: cmod_blitting rises with
+    // cmod_capturing high.
+    const std::string cap = code["cmod_capturing"], blit = code["cmod_blitting"];
+    bool capturing = false, both = false;
+    std::istringstream lines(text.substr(text.find("$enddefinitions")));
+    for (std::string l; std::getline(lines, l);) {
+        if (l == "1" + cap) capturing = true;
+        if (l == "0" + cap) capturing = false;
+        if (l == "1" + blit && capturing) both = true;
+    }
+    EXPECT_TRUE(both);
 }
 
 }  // namespace

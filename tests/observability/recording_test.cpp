@@ -172,6 +172,18 @@ TEST(recording, pipelined_run_agrees_with_the_report_and_changes_no_figure) {
     EXPECT_EQ(db.integer("SELECT COUNT(*) FROM steps c JOIN steps p ON c.parent = p.id "
                          "WHERE c.begin_ps < p.begin_ps OR c.end_ps > p.end_ps"),
               0);
+    // The work the firmware hands the CMOD and the display, steps of their own with their
+    // frame: a capture, two copies and two presents a frame.
+    for (int f = 0; f < 3; ++f) {
+        const std::string of = " FROM steps WHERE parent IS NULL AND frame = " + std::to_string(f);
+        EXPECT_EQ(db.integer("SELECT COUNT(*)" + of + " AND name = 'capture'"), 1) << f;
+        EXPECT_EQ(db.integer("SELECT COUNT(*)" + of + " AND name IN ('blit left', 'blit right')"), 2) << f;
+        EXPECT_EQ(db.integer("SELECT COUNT(*)" + of + " AND name IN ('present left', 'present right')"), 2) << f;
+    }
+    // Frame n + 1's capture runs during frame n's phases.
+    EXPECT_GT(db.integer("SELECT COUNT(*) FROM steps c JOIN phases p ON p.frame = c.frame - 1 "
+                         "WHERE c.name = 'capture' AND c.begin_ps < p.begin_ps AND c.end_ps > p.end_ps"),
+              0);
 }
 
 TEST(recording, a_file_that_cannot_be_written_is_refused_before_the_run) {

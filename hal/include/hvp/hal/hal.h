@@ -38,6 +38,15 @@ public:
         (void)name;
         (void)begin;
     }
+    // Where work the firmware hands a device and does not wait for in a step of its own
+    // begins: the pipelined firmware's captures, frame-buffer copies and presents, which run
+    // beside its steps ("capture", "blit left", "present right", as the steps the sequential
+    // firmware waits in are named), for stereo frame `frame`. The device says when it is done
+    // (the CMOD's and the display's done hooks). No hardware access, as step().
+    virtual void work_begins(const std::string& name, uint32_t frame) {
+        (void)name;
+        (void)frame;
+    }
 
 private:
     [[noreturn]] static void throw_unsupported(const char* what);
