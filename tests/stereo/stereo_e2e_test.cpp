@@ -191,6 +191,34 @@ TEST(stereo_e2e, every_frame_of_a_run_is_matched) {
     EXPECT_EQ(j["per_frame"][1]["stereo"]["matches_found"], j["per_frame"][0]["stereo"]["matches_found"]);
 }
 
+// The pipelined firmware matches frame n on frame n's image set while frame n + 1 is
+// captured into the other: on a sequence of two pairs with different corners, each
+// frame's matches are stereo-ref's on its own pair.
+TEST(stereo_e2e, the_pipelined_firmware_matches_each_frame_on_its_own_pair) {
+    if (!have("left02.jpg")) GTEST_SKIP() << "opencv-doc's left01..right02 are not installed";
+    const fs::path seq = scratch("pipelined_pairs");
+    fs::create_directories(seq);
+    for (const char* side : {"left", "right"})
+        for (int n = 0; n < 2; ++n)
+            fs::copy_file(data_dir / (std::string(side) + "0" + std::to_string(n + 1) + ".jpg"),
+                          seq / (std::string(side) + "_00" + std::to_string(n) + ".jpg"),
+                          fs::copy_options::overwrite_existing);
+    const fs::path out =
+        harris_vp("pipelined_stereo",
+                  "--frames 2 --save-frames none --set fw.pipeline=overlap "
+                  "--set stereo.enable=true --left " +
+                      (seq / "left_%03d.jpg").string() + " --right " + (seq / "right_%03d.jpg").string());
+    std::string csvs[2];
+    for (int n = 0; n < 2; ++n) {
+        const std::string pair = (data_dir / ("left0" + std::to_string(n + 1) + ".jpg")).string() + " " +
+                                 (data_dir / ("right0" + std::to_string(n + 1) + ".jpg")).string();
+        csvs[n] = slurp(out / ("frame000" + std::to_string(n)) / "matches.csv");
+        EXPECT_EQ(csvs[n], stereo_ref(pair)) << "frame " << n;
+    }
+    EXPECT_NE(csvs[0], csvs[1]);
+    EXPECT_EQ(report(out)["stereo"]["frames"], 2);
+}
+
 // What the DVI showed: at each match a 3x3 square in its disparity's colour, on the
 // left picture at the left corner and on the right picture at the right one.
 TEST(stereo_e2e, the_dvi_marks_matched_corners_in_the_colour_of_their_disparity) {
