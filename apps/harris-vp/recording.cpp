@@ -425,6 +425,7 @@ uint64_t run_recording::finish(uint64_t frames_done) {
     auto& st = *s_;
     const uint64_t t = now_ps();
     while (!st.steps.empty()) step(st.steps.back().name, false);  // a run stopped inside a step
+    for (int k = 0; k < 3; ++k) st.end_work(k, t);                // or with a device's work under way
     st.write_windows(t, true);
     statement info(st.db, "INSERT INTO run_info VALUES (?,?)");
     info.add("frames_done").add(frames_done).insert();
