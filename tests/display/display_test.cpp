@@ -167,7 +167,19 @@ TEST(display, only_presented_frames_are_emitted_with_their_tags) {
     bench b("b");
     b.put_frame(random_frame(2), 0);
     std::vector<std::pair<uint64_t, uint32_t>> seen;
-    b.encoder.on_frame([&](const hvp::ch7301c::frame& f) { seen.emplace_back(f.index, f.tag); });
+    std::vector<sc_time> emitted_at;
+    b.encoder.on_frame([&](const hvp::ch7301c::frame& f) {
+        seen.emplace_back(f.index, f.tag);
+        emitted_at.push_back(sc_time_stamp());
+    });
+    // The done hook (timelines end a present there): each present once, shown, with its tag,
+    // when the encoder emits it.
+    std::vector<std::pair<uint32_t, bool>> done;
+    std::vector<sc_time> done_at;
+    b.display.on_present_done([&](uint32_t tag, bool shown) {
+        done.emplace_back(tag, shown);
+        done_at.push_back(sc_time_stamp());
+    });
     hvp::testing::run([&] {
         b.init_encoder();
         b.port.write(dsp::CTRL, dsp::CTRL_ENABLE);
@@ -184,6 +196,8 @@ TEST(display, only_presented_frames_are_emitted_with_their_tags) {
         EXPECT_EQ(b.port.read(dsp::SCAN_COUNT), 7u);  // 7.5 refresh times since ENABLE
     });
     EXPECT_EQ(seen, (std::vector<std::pair<uint64_t, uint32_t>>{{0, 0}, {1, 1}, {2, 2}}));
+    EXPECT_EQ(done, (std::vector<std::pair<uint32_t, bool>>{{0, true}, {1, true}, {2, true}}));
+    EXPECT_EQ(done_at, emitted_at);
 }
 
 // Presents one frame with the encoder set up by `setup` and expects a refusal whose
@@ -192,6 +206,8 @@ template <class F>
 void expect_refusal(F setup, const std::string& text) {
     bench b("b");
     b.put_frame(random_frame(3), 0);
+    std::vector<std::pair<uint32_t, bool>> done;
+    b.display.on_present_done([&](uint32_t tag, bool shown) { done.emplace_back(tag, shown); });
     hvp::testing::expect_reports expect;
     hvp::testing::run([&] {
         setup(b);
@@ -202,6 +218,7 @@ void expect_refusal(F setup, const std::string& text) {
     });
     EXPECT_EQ(b.encoder.frames_emitted(), 0u);
     EXPECT_TRUE(b.emitted.empty());
+    EXPECT_EQ(done, (std::vector<std::pair<uint32_t, bool>>{{0, false}}));  // refused: ends all the same
     EXPECT_EQ(hvp::testing::reports().size(), 1u);
     EXPECT_TRUE(hvp::testing::reported(text)) << (hvp::testing::reports().empty() ? "" : hvp::testing::reports()[0]);
 }
