@@ -189,12 +189,14 @@ struct run_recording::state {
     // when the MIG holds one for time order (mig.h) and another initiator's runs meanwhile, as
     // the pipelined firmware's captures do during phases; a DDR2 transfer belongs to the one
     // its caller opened (none: the MIG's own user-interface FIFOs).
-    std::vector<std::pair<const sc_core::sc_process_b*, int64_t>> open_transactions;
+    using open_transaction = std::pair<const sc_core::sc_process_b*, int64_t>;
+    std::vector<open_transaction> open_transactions;
     int64_t transactions = 0;
-    int64_t open_transaction(const sc_core::sc_process_b* p) const {
-        for (const auto& [by, id] : open_transactions)
-            if (by == p) return id;
-        return 0;
+    // The transaction the current process has open (end() if none).
+    std::vector<open_transaction>::iterator transaction_of_caller() {
+        const sc_core::sc_process_b* by = sc_core::sc_get_current_process_b();
+        return std::find_if(open_transactions.begin(), open_transactions.end(),
+                            [by](const open_transaction& o) { return o.first == by; });
     }
     struct open_step {
         int64_t id;
@@ -447,9 +449,7 @@ void run_recording::transaction_begins(int, const tlm::tlm_generic_payload&) {
 void run_recording::transaction_ends(int initiator, const hvp::bus::region* target, const tlm::tlm_generic_payload& tx,
                                      const sc_core::sc_time& begin, const sc_core::sc_time& end) {
     auto& st = *s_;
-    const sc_core::sc_process_b* by = sc_core::sc_get_current_process_b();
-    const auto open = std::find_if(st.open_transactions.begin(), st.open_transactions.end(),
-                                   [by](const auto& o) { return o.first == by; });
+    const auto open = st.transaction_of_caller();
     if (open == st.open_transactions.end())
         throw std::logic_error("recording: a bus transaction ended that never began");
     const int64_t id = open->second;
@@ -494,8 +494,8 @@ void run_recording::transfer(bool write, uint64_t addr, uint64_t len, uint64_t a
     const ddr2_stats& now = st.board.memory.stats();
     const ddr2_stats d = minus(now, st.last_ddr2);
     st.last_ddr2 = now;
-    if (const int64_t id = st.open_transaction(sc_core::sc_get_current_process_b()))
-        st.ddr2_row.add(id);
+    if (const auto open = st.transaction_of_caller(); open != st.open_transactions.end())
+        st.ddr2_row.add(open->second);
     else
         st.ddr2_row.null();  // from the MIG's user-interface FIFOs
     st.ddr2_row.add(write ? "write" : "read")

@@ -96,14 +96,21 @@ void expect_ddr2_agrees(const recording_db& db, const json& report) {
     EXPECT_NEAR(db.value("SELECT SUM(ddr2_write_bytes) FROM windows"), d.at("bytes_written").get<double>(), 1.0);
 }
 
-TEST(recording, shared_run_agrees_with_the_report_and_changes_no_figure) {
-    const fs::path file = scratch("shared.db");
-    const json plain = run_vp("plain", "--frames 2");
-    const json recorded = run_vp("recorded", "--frames 2 --record " + file.string());
-    EXPECT_EQ(recorded, plain);
+// A run with `args` recorded into `file` and one without: the same report, and the recording
+// agrees with it (rows against phases, DDR2 side against the DDR2's counters). Returns the report.
+json recorded_run(const std::string& name, const std::string& args, const fs::path& file) {
+    const json recorded = run_vp(name + "_recorded", args + " --record " + file.string());
+    EXPECT_EQ(recorded, run_vp(name + "_plain", args));
     recording_db db(file);
     expect_rows_add_up(db, recorded);
     expect_ddr2_agrees(db, recorded);
+    return recorded;
+}
+
+TEST(recording, shared_run_agrees_with_the_report_and_changes_no_figure) {
+    const fs::path file = scratch("shared.db");
+    const json recorded = recorded_run("shared", "--frames 2", file);
+    recording_db db(file);
     // The run's facts.
     EXPECT_EQ(db.integer("SELECT value FROM run_info WHERE key = 'clock_ps'"), 10000);
     EXPECT_EQ(db.integer("SELECT value FROM run_info WHERE key = 'frames_done'"), 2);
@@ -133,11 +140,8 @@ TEST(recording, shared_run_agrees_with_the_report_and_changes_no_figure) {
 TEST(recording, dedicated_run_at_another_clock_agrees_with_the_report) {
     const fs::path file = scratch("dedicated.db");
     const std::string args = "--frames 1 --arch dedicated --clock-mhz 125 --set record.window_us=50";
-    const json recorded = run_vp("drecorded", args + " --record " + file.string());
-    EXPECT_EQ(recorded, run_vp("dplain", args));
+    recorded_run("dedicated", args, file);
     recording_db db(file);
-    expect_rows_add_up(db, recorded);
-    expect_ddr2_agrees(db, recorded);
     EXPECT_EQ(db.integer("SELECT value FROM run_info WHERE key = 'clock_ps'"), 8000);
     EXPECT_EQ(db.integer("SELECT value FROM run_info WHERE key = 'window_ps'"), 50000000);
     EXPECT_EQ(db.integer("SELECT COUNT(*) FROM windows WHERE end_ps - begin_ps != 50000000"), 0);
@@ -155,11 +159,8 @@ TEST(recording, pipelined_run_agrees_with_the_report_and_changes_no_figure) {
     const std::string data = "/usr/share/doc/opencv-doc/examples/data/";
     const std::string args =
         "--frames 3 --set fw.pipeline=overlap --left " + data + "left01.jpg --right " + data + "right02.jpg";
-    const json recorded = run_vp("orecorded", args + " --record " + file.string());
-    EXPECT_EQ(recorded, run_vp("oplain", args));
+    recorded_run("overlap", args, file);
     recording_db db(file);
-    expect_rows_add_up(db, recorded);
-    expect_ddr2_agrees(db, recorded);
     EXPECT_EQ(db.integer("SELECT value FROM run_info WHERE key = 'frames_done'"), 3);
     EXPECT_EQ(db.rows("SELECT value FROM config WHERE name = 'fw.pipeline'").at(0).at(0), "\"overlap\"");
     // Six accelerator interrupts a frame, whatever runs beside them.
