@@ -208,8 +208,10 @@ void settings::set_text(const std::string& name, const std::string& text, origin
 
 void settings::set_json(const std::string& name, const nlohmann::json& value, origin from) {
     const param_def& d = def(name);
-    // A number as the file spells it in a refusal: 12.0 is not a whole number, "12" would be.
-    values_[name] = entry{checked(d, value, value.is_number_float() ? value.dump() : value_text(value)), from};
+    // A value as the file spells it in a refusal: 12.0 is not a whole number, and "12" (a
+    // string where a number or a flag belongs) keeps its quotes.
+    const bool as_written = value.is_number_float() || (value.is_string() && d.type != param_type::choice);
+    values_[name] = entry{checked(d, value, as_written ? value.dump() : value_text(value)), from};
 }
 
 void settings::load_file(const std::string& path, origin from) {

@@ -135,8 +135,8 @@ config::registry make() {
                   "paper, Table II"));
     r.add(boolean("accel.nms.drains_per_row", t.nms_drains_per_row, "the NMS pipeline empties at the end of each row",
                   "paper, Table II"));
-    r.add(integer("accel.data_buffer_bits", t.data_buffer_bits, "bits", 16, 4096,
-                  "output data buffer, written to DDR2 when full", iv));
+    r.add(integer("accel.data_buffer_bits", t.data_buffer_bits, "bits", burst_bits, 4096,
+                  "output data buffer, written to DDR2 when full; a multiple of 256 (one DDR2 burst)", iv));
     r.add(boolean("accel.per_buffer_writes", t.per_buffer_writes,
                   "accurate mode: each data buffer is its own DDR2 transaction (--accurate)", "assumption"));
     r.add(choice("ddr2.grade", default_ddr2_grade().speed, grades, "the SODIMM's speed grade (--ddr2)",
@@ -290,6 +290,14 @@ stereo::rig stereo_rig(const config::settings& s) {
     r.focal_px = int(s.integer("stereo.focal_px"));
     r.baseline_mm = int(s.integer("stereo.baseline_mm"));
     return r;
+}
+
+std::string board_problem(const config::settings& s) {
+    const uint64_t bits = s.integer("accel.data_buffer_bits");
+    if (!valid_data_buffer_bits(unsigned(bits)))
+        return "accel.data_buffer_bits=" + std::to_string(bits) +
+               " is not a multiple of 256 (a data buffer holds whole 256-bit DDR2 bursts)";
+    return "";
 }
 
 std::string stereo_problem(const config::settings& s) {

@@ -28,6 +28,10 @@ std::string combination_problem(const config::settings& s);
 // The board and the firmware job as the settings say (frames are --frames', not a parameter).
 void apply(const config::settings& s, board_config& board, fw::job_config& job);
 
+// "" or one line naming a value its range allows but the board cannot take
+// (accel.data_buffer_bits not a whole number of DDR2 bursts).
+std::string board_problem(const config::settings& s);
+
 // The stereo matcher's parameters (stereo.*): the algorithm's fields, the rig, and
 // into the board and the firmware job (apply() calls apply_stereo()). stereo_problem()
 // is "" or one line naming what the core refuses (an even window, min > max).

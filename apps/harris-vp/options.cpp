@@ -231,6 +231,7 @@ options parse_options(int argc, char** argv) {
     o.ddr2 = params->choice("ddr2.grade");
     o.accurate = params->flag("accel.per_buffer_writes");
     o.params = params;
+    if (const std::string e = board_problem(*params); !e.empty()) usage_error(e);
     if (const std::string e = stereo_problem(*params); !e.empty()) usage_error(e);
     o.save_frames = save_frames(save);
     if (o.log_level != "error" && o.log_level != "warning" && o.log_level != "info" && o.log_level != "debug")

@@ -23,7 +23,9 @@ struct accel_timing {
     unsigned nms_depth = 6;
     // The shift registers take one column of the window a clock (paper, section IV).
     unsigned columns_per_clock = 1;
-    // Output data buffers of 256 bits, written to DDR2 only when full (paper, IV).
+    // Output data buffers of 256 bits, written to DDR2 only when full (paper, IV). A
+    // multiple of the 256-bit BL4 burst of the 64-bit DDR2 bus (valid_data_buffer_bits):
+    // a smaller buffer would write parts of a burst, several masked bursts each.
     unsigned data_buffer_bits = 256;
     // Whether a module's pipeline empties at the end of each row before the next row
     // enters (true), or takes the next row's first column right after the last one
@@ -56,5 +58,18 @@ struct accel_timing {
     // The shared architecture instantiates the largest, the dedicated one all three.
     unsigned sogp_feeding_brs = 6, cm_feeding_brs = 18, nms_feeding_brs = 16;
 };
+
+constexpr unsigned burst_bits = 256;  // one BL4 burst of the 64-bit DDR2 bus
+constexpr bool valid_data_buffer_bits(unsigned bits) { return bits >= burst_bits && bits % burst_bits == 0; }
+
+// How many of a row's `width` output pixels (`out_bits` each, packed) the module has put
+// out when burst k of the row's output field can go to DDR2: the data buffer holding the
+// burst is full then (`buffer_bits`, a multiple of the burst), or, for the row's last,
+// partial buffer, the row is done.
+constexpr uint64_t burst_ready_pixels(uint64_t k, unsigned buffer_bits, unsigned out_bits, uint64_t width) {
+    const uint64_t buffer_end_bits = (k * burst_bits / buffer_bits + 1) * buffer_bits;
+    const uint64_t px = (buffer_end_bits + out_bits - 1) / out_bits;
+    return px < width ? px : width;
+}
 
 }  // namespace hvp

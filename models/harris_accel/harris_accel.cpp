@@ -49,6 +49,13 @@ harris_accel::harris_accel(sc_module_name name, sc_time clock_period, accel_arch
     : register_device(name, clock_period), mem("mem"), arch_(arch), timing_(timing) {
     using namespace accel_regs;
     set_msg_type("harris_accel");
+    if (!valid_data_buffer_bits(timing_.data_buffer_bits)) {
+        SC_REPORT_ERROR(msg_type(),
+                        (std::string(this->name()) + ": data_buffer_bits " + std::to_string(timing_.data_buffer_bits) +
+                         " is not a multiple of the 256-bit DDR2 burst; 256 taken")
+                            .c_str());
+        timing_.data_buffer_bits = burst_bits;
+    }
     // The paper's feeding BRs: 18 written 128 bits a clock by the MIG side and read
     // 16 bits a clock by the modules (wider writes than reads keep the pipeline fed).
     // The dedicated architecture gives each module its own set: 6 + 18 + 16.
@@ -224,7 +231,8 @@ struct harris_accel::shared_phase final : row_mover {
     std::deque<output_row> computed;
     std::vector<uint32_t> emitted_by_feed;
     std::vector<uint8_t*> computed_in;
-    // When each 256-bit data buffer of a row is full: depth + the pixels it holds.
+    // When each 256-bit burst of a row's output can go to DDR2: depth + the pixels that fill
+    // its data buffer (accel_timing.h, burst_ready_pixels).
     std::vector<sc_time> ready;
     bool widths_ok = true;
     const uint64_t overflow_before;
@@ -286,11 +294,9 @@ struct harris_accel::shared_phase final : row_mover {
         }
         if (sh.out_bytes) {
             const unsigned bursts = (sh.out_bytes + layout::burst_bytes - 1) / layout::burst_bytes;
-            for (unsigned k = 0; k < bursts; ++k) {
-                const uint64_t px_done = std::min<uint64_t>(
-                    w, (uint64_t(k + 1) * acc.timing_.data_buffer_bits + sh.out_bits - 1) / sh.out_bits);
-                ready.push_back(acc.clock_cycles(sh.depth + px_done));
-            }
+            for (unsigned k = 0; k < bursts; ++k)
+                ready.push_back(
+                    acc.clock_cycles(sh.depth + burst_ready_pixels(k, acc.timing_.data_buffer_bits, sh.out_bits, w)));
         }
     }
 
@@ -445,9 +451,12 @@ struct harris_accel::shared_phase final : row_mover {
             uint64_t d = 0;
             const uint64_t addr = out_addr(o.row);
             if (paced && acc.timing_.per_buffer_writes) {
-                for (std::size_t k = 0; k < ready.size(); ++k) {
+                // One write a data buffer: its bursts are ready together.
+                const std::size_t per_buffer = acc.timing_.data_buffer_bits / burst_bits;
+                for (std::size_t k = 0; k < ready.size(); k += per_buffer) {
                     const uint32_t off = uint32_t(k) * layout::burst_bytes;
-                    const uint32_t len = std::min<uint32_t>(layout::burst_bytes, sh.out_bytes - off);
+                    const uint32_t len =
+                        std::min<uint32_t>(uint32_t(per_buffer) * layout::burst_bytes, sh.out_bytes - off);
                     if (!acc.transfer(tlm::TLM_WRITE_COMMAND, addr + off, o.data + off, len,
                                       at + acc.to_clocks_ceil(ready[k]), d, nullptr, st, in_place))
                         return false;

@@ -215,6 +215,41 @@ TEST(accel, timing_stalls_when_the_port_cannot_take_the_data_buffer) {
     });
 }
 
+// When a burst of a row's output can go to DDR2: when the data buffer holding it is full.
+// A 640-pixel SOGP row (45 bits a pixel, 28,800 bits, 113 bursts, the last one half full):
+//   256-bit buffers: burst k when pixel ceil(256 (k + 1) / 45) is out: 6, 12, ...;
+//   512-bit buffers: bursts 0 and 1 together at ceil(512 / 45) = 12, 2 and 3 at
+//     ceil(1024 / 45) = 23; the last buffer (bursts 112 and the missing 113) at the row's end;
+//   1024-bit buffers: bursts 0..3 at 23, 4..7 at ceil(2048 / 45) = 46.
+// CM (32 bits a pixel) in 1024-bit buffers: 32 pixels a buffer, bursts 0..3 at 32.
+TEST(accel, a_burst_goes_to_ddr2_when_its_data_buffer_is_full) {
+    using hvp::burst_ready_pixels;
+    EXPECT_EQ(burst_ready_pixels(0, 256, 45, 640), 6u);
+    EXPECT_EQ(burst_ready_pixels(1, 256, 45, 640), 12u);
+    EXPECT_EQ(burst_ready_pixels(111, 256, 45, 640), 638u);  // 28,672 bits
+    EXPECT_EQ(burst_ready_pixels(112, 256, 45, 640), 640u);
+    EXPECT_EQ(burst_ready_pixels(0, 512, 45, 640), 12u);
+    EXPECT_EQ(burst_ready_pixels(1, 512, 45, 640), 12u);
+    EXPECT_EQ(burst_ready_pixels(2, 512, 45, 640), 23u);
+    EXPECT_EQ(burst_ready_pixels(3, 512, 45, 640), 23u);
+    EXPECT_EQ(burst_ready_pixels(112, 512, 45, 640), 640u);
+    for (uint64_t k = 0; k < 4; ++k) EXPECT_EQ(burst_ready_pixels(k, 1024, 45, 640), 23u) << k;
+    EXPECT_EQ(burst_ready_pixels(4, 1024, 45, 640), 46u);
+    for (uint64_t k = 0; k < 4; ++k) EXPECT_EQ(burst_ready_pixels(k, 1024, 32, 640), 32u) << k;
+    EXPECT_FALSE(hvp::valid_data_buffer_bits(64));
+    EXPECT_FALSE(hvp::valid_data_buffer_bits(300));
+    EXPECT_TRUE(hvp::valid_data_buffer_bits(768));
+}
+
+// A data buffer that is not whole bursts is an error naming it, and the paper's 256 bits are taken.
+TEST(accel, a_data_buffer_of_part_of_a_burst_is_an_error) {
+    hvp::testing::expect_reports expect;
+    hvp::accel_timing t;
+    t.data_buffer_bits = 64;
+    hvp::harris_accel a("a", sc_time(10, SC_NS), hvp::accel_arch::shared, t);
+    EXPECT_TRUE(hvp::testing::reported("data_buffer_bits 64 is not a multiple of the 256-bit DDR2 burst"));
+}
+
 // The results: SOGP and CM rows in memory, and corners in the coordinate BR, are
 // exactly the core library's.
 TEST(accel, three_phases_compute_exactly_what_the_core_computes) {

@@ -158,6 +158,50 @@ TEST(accurate_mode, one_write_a_data_buffer_gives_the_same_clocks_as_one_paced_w
     EXPECT_EQ(accurate.memory.stats().bursts, fast.memory.stats().bursts);
 }
 
+// Wider data buffers (several bursts each, ready together when the buffer fills): the
+// paced row write and one write a buffer still give the same clocks, and the accurate
+// mode writes one transaction a buffer: a SOGP row of 64 pixels (360 bytes, 12 bursts)
+// takes 6 writes of 512 bits or 3 of 1024.
+TEST(accurate_mode, wider_data_buffers_give_the_same_clocks_written_whole_or_a_buffer_at_a_time) {
+    // One simulation a process: the four boards are built first and run side by side.
+    const unsigned sizes[2] = {512, 1024};
+    hvp::accel_timing t[2][2];  // [size][fast, accurate]
+    for (int i = 0; i < 2; ++i)
+        for (int m = 0; m < 2; ++m) {
+            t[i][m].data_buffer_bits = sizes[i];
+            t[i][m].per_buffer_writes = m == 1;
+        }
+    bench fast512("fast512", t[0][0]), accurate512("accurate512", t[0][1]), fast1024("fast1024", t[1][0]),
+        accurate1024("accurate1024", t[1][1]);
+    bench* boards[2][2] = {{&fast512, &accurate512}, {&fast1024, &accurate1024}};
+    const uint32_t w = 64, h = 24;
+    outcome o[2][2];
+    for (auto& size : boards)
+        for (bench* b : size) load_frame(*b, w, h);
+    hvp::testing::run([&] {
+        sc_event done[2][2];
+        for (int i = 0; i < 2; ++i)
+            for (int m = 0; m < 2; ++m)
+                sc_spawn([&, i, m] {
+                    run_phases(*boards[i][m], w, h, o[i][m]);
+                    done[i][m].notify();
+                });
+        wait(done[0][0] & done[0][1] & done[1][0] & done[1][1]);
+    });
+    for (int i = 0; i < 2; ++i) {
+        SCOPED_TRACE(sizes[i]);
+        const outcome &f = o[i][0], &a = o[i][1];
+        for (int p = 0; p < 3; ++p) EXPECT_EQ(a.cycles[p], f.cycles[p]) << "phase " << p;
+        // SOGP writes its 20 rows whose 5-row window fits: one write a row against one a buffer.
+        const uint64_t writes_a_row = (hvp::layout::layout_for(w).sogp_bytes * 8 + sizes[i] - 1) / sizes[i];
+        EXPECT_EQ(a.transactions[0] - f.transactions[0], (writes_a_row - 1) * (h - 4));
+        EXPECT_EQ(boards[i][1]->memory.stats().bursts, boards[i][0]->memory.stats().bursts);
+        EXPECT_EQ(a.corners, f.corners);
+    }
+    // A wider buffer leaves later: the phases take at least as long as with the smaller one.
+    for (int p = 0; p < 2; ++p) EXPECT_LE(o[0][0].cycles[p], o[1][0].cycles[p]) << "phase " << p;
+}
+
 // The rows' bytes moved in place through DMI (the default) or copied through each
 // payload (DMI refused): the same clocks, transactions, bursts, corners, and the same
 // SOGP and CM fields in DDR2.

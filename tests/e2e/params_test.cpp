@@ -195,6 +195,8 @@ TEST(params, every_refusal_is_exit_2_and_one_line_before_anything_runs) {
     hvp::testing::write_file(same_group, R"({"fw": {"pipeline": "overlap"}, "fw": {"threshold": 5}})");
     hvp::testing::write_file(bad_json, "{\"board.clock_mhz\": ");
     hvp::testing::write_file(wrong_type, R"({"board.clock_mhz": "fast"})");
+    const fs::path quoted_number = scratch("quoted.json");
+    hvp::testing::write_file(quoted_number, R"({"mig": {"clock_ratio": "2"}})");
     hvp::testing::write_file(unknown, R"({"board": {"clock_hz": 5}})");
     hvp::testing::write_file(twice, R"({"board.clock_mhz": 50, "board": {"clock_mhz": 60}})");
     hvp::testing::write_file(array, "[1, 2]");
@@ -216,7 +218,12 @@ TEST(params, every_refusal_is_exit_2_and_one_line_before_anything_runs) {
         {"--config " + scratch("missing.json").string(),
          "--config " + scratch("missing.json").string() + ": cannot be read"},
         {"--config " + wrong_type.string(),
-         "--config " + wrong_type.string() + ": board.clock_mhz=fast is not a number in 10..500"},
+         "--config " + wrong_type.string() + ": board.clock_mhz=\"fast\" is not a number in 10..500"},
+        {"--config " + quoted_number.string(),
+         "--config " + quoted_number.string() + ": mig.clock_ratio=\"2\" is not a whole number in 1..4"},
+        {"--set accel.data_buffer_bits=300",
+         "accel.data_buffer_bits=300 is not a multiple of 256 (a data buffer holds whole 256-bit DDR2 bursts)"},
+        {"--set accel.data_buffer_bits=128", "--set accel.data_buffer_bits=128 is outside 256..4096"},
         {"--config " + unknown.string(),
          "--config " + unknown.string() + ": board.clock_hz is not a parameter (did you mean board.clock_mhz?)"},
         {"--config " + twice.string(), "--config " + twice.string() + ": board.clock_mhz is given twice"},
