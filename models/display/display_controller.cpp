@@ -86,6 +86,7 @@ bool display_controller::read_row(uint32_t fb, uint32_t y, uint32_t width, harri
         status_ |= STATUS_BUS_ERR;
         return false;
     }
+    bytes_read_ += bytes;
     if (in && keep) {
         rgb555_from_words(in, dst, width, false);
         if (y + 1 < img.height)  // the next row, read at the next line

@@ -33,6 +33,9 @@ public:
     static sc_core::sc_time pixel_time(uint64_t n, uint32_t pixclk_khz);
     uint32_t status() const;
     uint64_t scans() const { return scans_; }
+    // Frame-buffer bytes read so far, every row the bus answered (those of a scan still
+    // running too): what the display took from the memory.
+    uint64_t bytes_read() const { return bytes_read_; }
     // Called as a present's scan ends, with the PRESENT tag the firmware gave it and whether
     // the encoder showed it (STATUS_PRESENTED) or refused it: for timelines, which show a
     // present from the firmware's command to here.
@@ -52,7 +55,7 @@ private:
     ch7301c& encoder_;
     bool refresh_always_;
     bool pending_ = false, presenting_ = false, scanning_ = false;
-    uint64_t scans_ = 0, presented_ = 0;
+    uint64_t scans_ = 0, presented_ = 0, bytes_read_ = 0;
     std::function<void(uint32_t, bool)> on_present_done_;
     harris::image555 img_;
     // When the last row read's data is all in (read_row does not wait for it): the scan

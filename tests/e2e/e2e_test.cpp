@@ -125,6 +125,32 @@ TEST(e2e, report_json_has_the_figures_users_read) {
             EXPECT_TRUE(j.at("phases").at(p).contains(k)) << p << " " << k;
 }
 
+// system.ddr2_use names every initiator's bytes, and they add up to what the DDR2 moved,
+// whatever the display scans: a QVGA image shown in the DVI's 640x480 frame (the display
+// reads 640 x 480 x 2 bytes a scan, not the image's), and scans that run on after the last
+// frame (display.refresh_always: the last one is cut off by the run's end), in both modes.
+TEST(e2e, ddr2_use_adds_up_to_the_ddr2_s_bytes_whatever_the_display_scans) {
+    const std::pair<const char*, const char*> cases[] = {
+        {"qvga", "--set sensor.resolution=qvga"},
+        {"qvga_overlap", "--set sensor.resolution=qvga --set fw.pipeline=overlap --frames 2"},
+        {"always", "--set display.refresh_always=true"},
+        {"always_overlap", "--set display.refresh_always=true --set fw.pipeline=overlap --frames 2"},
+    };
+    for (const auto& [name, args] : cases) {
+        const fs::path out = scratch(std::string("use_") + name);
+        ASSERT_EQ(run(HARRIS_VP, "--quiet --save-frames none --out " + out.string() + " " + args).status, 0) << name;
+        const nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+        const auto& u = j["system"]["ddr2_use"];
+        uint64_t sum = 0;
+        for (const char* k : {"cmod_capture", "cmod_blit", "accelerator", "display", "controller"})
+            sum += u[k]["bytes"].get<uint64_t>();
+        const auto& whole = j["ddr2"]["whole_run"];
+        EXPECT_EQ(double(sum), whole["bytes_read"].get<double>() + whole["bytes_written"].get<double>()) << name;
+        // At least one whole 640x480 scan of 16-bit pixels.
+        EXPECT_GE(u["display"]["bytes"].get<uint64_t>(), 640u * 480 * 2) << name;
+    }
+}
+
 TEST(e2e, bad_input_gives_one_line_and_status_2) {
     const fs::path empty_dir = scratch("empty_dir");
     fs::create_directories(empty_dir);
