@@ -118,7 +118,11 @@ int sc_main(int argc, char** argv) {
     };
     hvp::ml501_board board("ml501", cfg, paced(std::move(sources[0]), 0), paced(std::move(sources[1]), 1), firmware);
     outputs = std::make_unique<hvp::app::frame_outputs>(*out, o, board.dvi_encoder.name());
-    system = std::make_unique<hvp::system_report>(job.overlap ? "overlap" : "sequential", cfg.clock_mhz);
+    // Times from the clock's period as simulated (whole picoseconds), as the recording and the
+    // timeline have them: at 75 MHz that is 13,333 ps, 75.0019 MHz.
+    const double clock_ps = board.clock_period().to_seconds() * 1e12;
+    report.set_clock_period_ps(clock_ps);
+    system = std::make_unique<hvp::system_report>(job.overlap ? "overlap" : "sequential", 1e6 / clock_ps);
     board.dvi_encoder.on_frame([&](const hvp::ch7301c::frame& f) {
         outputs->picture_shown(f);
         system->picture_shown(f.tag, uint64_t(sc_time_stamp().to_seconds() * 1e9 + 0.5));
@@ -263,7 +267,7 @@ int sc_main(int argc, char** argv) {
         u.capture_bytes = board.cmod.capture_bytes();
         u.blit_bytes = board.cmod.blit_bytes();
         u.accel_bytes = accel_bytes;
-        u.display_bytes = board.display.scans() * uint64_t(job.width) * job.height * 2;
+        u.display_bytes = board.display.bytes_read();
         u.controller_bytes = board.cpu.ddr2_bytes();
         u.stereo = job.stereo.enabled;
         u.stereo_bytes = stereo_bytes;

@@ -111,7 +111,7 @@ double run_report::total_cycles() const {
 }
 
 ojson run_report::frame_json(const frame_runs& f) const {
-    const double ms_per_clock = 1e-3 / clock_mhz_;
+    const double ms_per_clock = ms_per_clock_;
     ojson j;
     j["frame"] = f.corners.frame;
     const uint64_t first = f.phases.empty() ? f.start : f.phases.front().start;
@@ -161,7 +161,7 @@ ojson run_report::frame_json(const frame_runs& f) const {
 
 ojson run_report::summary_json() const {
     const double total = total_cycles();
-    const double ms_per_clock = 1e-3 / clock_mhz_;
+    const double ms_per_clock = ms_per_clock_;
     ojson j;
     j["clock_mhz"] = num(clock_mhz_);
     j["arch"] = arch_ == accel_arch::shared ? "shared" : "dedicated";
@@ -326,13 +326,13 @@ std::string run_report::table() const {
         const phase_sum s = sum_phase(p, frames_);
         std::snprintf(line, sizeof line,
                       "%-6s %9.0f  %8.3f   %7.2f %%  %7.2f %% | %7.0f %6.0f %9.0f %8.0f %10.0f %6.0f\n", phase_key[p],
-                      s.cycles, s.cycles / clock_mhz_ / 1000, s.cycles ? 100 * s.pixels / s.cycles : 0,
+                      s.cycles, s.cycles * ms_per_clock_, s.cycles ? 100 * s.pixels / s.cycles : 0,
                       total ? 100 * s.pixels / total : 0, s.pixels, s.drain, s.initial_fill, s.fill_wait, s.mem_stall,
                       s.final_writes);
         o << line;
     }
-    std::snprintf(line, sizeof line, "total  %9.0f  %8.3f   (%.3f pixels per clock)\n", total,
-                  total / clock_mhz_ / 1000, total ? 2.0 * width_ * height_ / total : 0);
+    std::snprintf(line, sizeof line, "total  %9.0f  %8.3f   (%.3f pixels per clock)\n", total, total * ms_per_clock_,
+                  total ? 2.0 * width_ * height_ / total : 0);
     o << line;
     const ojson j = summary_json();
     for (unsigned i = 0; i < 2 && !frames_.empty(); ++i) {
@@ -405,7 +405,7 @@ ojson run_report::stereo_json() const {
         const uint64_t first = f.phases.empty() ? f.start : f.phases.front().start;
         with += double(f.stereo_end - first);
     }
-    const double ms_per_clock = 1e-3 / clock_mhz_;
+    const double ms_per_clock = ms_per_clock_;
     const double harris = total_cycles();
     const bool relax = frames_.back().matched ? frames_.back().stereo.relaxation : false;
     ojson j;
@@ -426,8 +426,8 @@ ojson run_report::stereo_json() const {
     j["matches_found"] = {{"min", lo}, {"mean", num(double(sum) / n)}, {"max", hi}, {"total", sum}};
     // Harris phases then matching: from the first phase's start to the matcher's end.
     j["processing_cycles_with_matching"] = num(with / n);
-    j["processing_fps_without_matching"] = num(harris ? clock_mhz_ * 1e6 / harris : 0);
-    j["processing_fps_with_matching"] = num(with ? clock_mhz_ * 1e6 / (with / n) : 0);
+    j["processing_fps_without_matching"] = num(harris ? 1e3 / ms_per_clock_ / harris : 0);
+    j["processing_fps_with_matching"] = num(with ? 1e3 / ms_per_clock_ / (with / n) : 0);
     return j;
 }
 

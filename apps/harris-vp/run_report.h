@@ -22,7 +22,10 @@ public:
     using counters = std::map<std::string, double>;
 
     run_report(double clock_mhz, accel_arch arch, unsigned width, unsigned height)
-        : clock_mhz_(clock_mhz), arch_(arch), width_(width), height_(height) {}
+        : clock_mhz_(clock_mhz), ms_per_clock_(1e-3 / clock_mhz), arch_(arch), width_(width), height_(height) {}
+    // The clock's period as simulated (whole picoseconds: 13,333 ps at 75 MHz), which turns
+    // clocks into milliseconds, so that the report's times are the recording's and the timeline's.
+    void set_clock_period_ps(double ps) { ms_per_clock_ = ps * 1e-9; }
 
     // Called by the board's hooks, in simulation order.
     void phase_started(uint64_t clock, const counters& ddr2_now);
@@ -86,6 +89,7 @@ private:
     bool any_matching() const;
 
     double clock_mhz_;
+    double ms_per_clock_;
     accel_arch arch_;
     unsigned width_, height_;
     std::vector<frame_runs> frames_;  // compact: a long run keeps every frame's phases, not its corners

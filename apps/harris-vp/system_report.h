@@ -30,6 +30,7 @@ public:
         uint64_t cmod_row_queue_max = 0;   // camera rows the CMOD held at once for their DDR2 writes
     };
 
+    // `clock_mhz`: the clock as simulated (1e6 / its period in ps).
     system_report(std::string pipeline, double clock_mhz) : pipeline_(std::move(pipeline)), clock_mhz_(clock_mhz) {}
 
     void phase_started(uint64_t clock);

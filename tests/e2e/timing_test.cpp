@@ -74,7 +74,9 @@ TEST(timing, a_faster_clock_shortens_the_time_not_the_clocks) {
     const report base = run_vp("");
     const report fast = run_vp("--clock-mhz 123");
     EXPECT_NEAR(fast.total_cycles, base.total_cycles, 0.005 * base.total_cycles);
-    EXPECT_NEAR(fast.total_ms, fast.total_cycles / 123e3, 1e-6 * fast.total_ms);
+    // Clocks of the period simulated: 1 / 123 MHz in whole picoseconds, 8,130 ps (the
+    // nominal 8,130.08 would put the report 10 ppm off the recording and the timeline).
+    EXPECT_NEAR(fast.total_ms, fast.total_cycles * 8130e-9, 1e-9 * fast.total_ms);
     EXPECT_NEAR(fast.total_ms, 15.10, 0.02 * 15.10);  // the paper's prediction at 123 MHz
 }
 
