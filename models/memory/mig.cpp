@@ -29,6 +29,12 @@ mig::mig(sc_core::sc_module_name name, ddr2& memory, const mig_config& cfg)
         SC_REPORT_ERROR(msg_type, (std::string(this->name()) + ": clock ratio must be at least 1").c_str());
         cfg_.clock_ratio = 1;
     }
+    if (cfg_.burst_length != 4 && cfg_.burst_length != 8) {
+        SC_REPORT_ERROR(msg_type, (std::string(this->name()) + ": burst length " + std::to_string(cfg_.burst_length) +
+                                   " is not 4 or 8 (DDR2 BL4 or BL8)")
+                                      .c_str());
+        cfg_.burst_length = 4;
+    }
     if (cfg_.cmd_fifo_depth == 0) cfg_.cmd_fifo_depth = 1;
     if (cfg_.wdf_depth < words_per_burst()) cfg_.wdf_depth = words_per_burst();
     // The MIG generates the memory clock; the refresh counter starts with calibration done.
@@ -138,9 +144,14 @@ bool mig::push_command(uint8_t cmd, uint64_t column_address) {
 }
 
 bool mig::push_write_data(const mig_word& w) {
-    if (wdf_.size() >= cfg_.wdf_depth) {
+    // Refused like a command: a word kept from before calibration would become the data of
+    // the first write pushed after it.
+    const char* why = !phy_init_done.read()           ? "before phy_init_done"
+                      : wdf_.size() >= cfg_.wdf_depth ? "write-data FIFO full"
+                                                      : nullptr;
+    if (why) {
         ++stats_.refused_pushes;
-        SC_REPORT_WARNING(msg_type, (std::string(name()) + ": write-data FIFO full").c_str());
+        SC_REPORT_WARNING(msg_type, (std::string(name()) + ": write data: " + why).c_str());
         return false;
     }
     wdf_.emplace_back(w, now_clock());

@@ -92,14 +92,17 @@ TEST(mig, phy_init_done_rises_after_the_calibration_delay_and_commands_wait_for_
     hvp::testing::run([&] {
         EXPECT_FALSE(b.mig.phy_init_done.read());
         EXPECT_FALSE(b.mig.push_command(hvp::mig::cmd_read, 0));
+        EXPECT_FALSE(b.mig.push_write_data(hvp::mig_word{}));  // nor kept for a later write
+        EXPECT_EQ(b.mig.wdf_level(), 0u);
         EXPECT_EQ(b.rd(0, 32), 100 + tRCD + CL + HALF);  // waits the 100 clocks of calibration
         EXPECT_EQ(b.mig.stats().init_wait_clocks, 100u);
         wait(sc_time(1, SC_US));
         wait(SC_ZERO_TIME);
         EXPECT_TRUE(b.mig.phy_init_done.read());
     });
-    EXPECT_EQ(hvp::testing::reports().size(), 1u);
+    EXPECT_EQ(hvp::testing::reports().size(), 2u);
     EXPECT_TRUE(hvp::testing::reported("before phy_init_done"));
+    EXPECT_TRUE(hvp::testing::reported("write data: before phy_init_done"));
 }
 
 TEST(mig, a_row_miss_adds_the_ui_latencies_to_precharge_activate_and_cas) {
@@ -431,6 +434,18 @@ TEST(mig, bad_accesses_and_bad_ui_commands_are_refused_with_a_warning) {
     EXPECT_TRUE(hvp::testing::reported("hvp/mig"));
     EXPECT_TRUE(hvp::testing::reported("not a read (001) or write (000)"));
     EXPECT_TRUE(hvp::testing::reported("not aligned to the burst"));
+}
+
+// A burst length DDR2 has not (BL4 and BL8 only) is an error naming it, and BL4 is
+// taken: a length of 0 divided by zero, 6 was accepted.
+TEST(mig, a_burst_length_other_than_4_or_8_is_an_error_and_bl4_is_taken) {
+    hvp::testing::expect_reports expect;
+    hvp::ddr2 memory("ddr2");
+    hvp::mig_config cfg = quick_config();
+    cfg.burst_length = 6;
+    hvp::mig m("m", memory, cfg);
+    EXPECT_EQ(m.config().burst_length, 4u);
+    EXPECT_TRUE(hvp::testing::reported("burst length 6 is not 4 or 8"));
 }
 
 }  // namespace
