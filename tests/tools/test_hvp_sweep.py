@@ -44,6 +44,8 @@ class SweepTest(unittest.TestCase):
         cls.out = os.path.join(cls.scratch, "sweep")
         cls.first = sweep(*GRID, "--out", cls.out, *PLOT)
         cls.first_csv = cls._csv()
+        with open(os.path.join(cls.out, "plot.png"), "rb") as f:
+            cls.first_plot = f.read()
         cls.second = sweep(*GRID, "--out", cls.out, *PLOT)
         cls.second_csv = cls._csv()
         # The same sweep as a file: the same points, so all of them reused.
@@ -56,6 +58,7 @@ class SweepTest(unittest.TestCase):
         cls.from_file_csv = cls._csv()
         cls.grown = sweep(*GROWN, "--out", cls.out)
         cls.grown_csv = cls._csv()
+        cls.plot_after_grown = os.path.exists(os.path.join(cls.out, "plot.png"))
 
     @classmethod
     def tearDownClass(cls):
@@ -104,9 +107,10 @@ class SweepTest(unittest.TestCase):
         fits = {r["accel.arch"]: r["fits"] for r in rows(self.first_csv)}
         self.assertEqual(fits, {"shared": "True", "dedicated": "False"})
 
-    def test_the_plot_is_a_png(self):
-        with open(os.path.join(self.out, "plot.png"), "rb") as f:
-            head = f.read(24)
+    def test_the_plot_is_a_png_and_a_sweep_without_plot_leaves_none_behind(self):
+        head = self.first_plot[:24]
+        # The grown sweep asked for no plot: the earlier one, of other rows, is gone.
+        self.assertFalse(self.plot_after_grown)
         self.assertEqual(head[:8], b"\x89PNG\r\n\x1a\n")
         width, height = int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")
         self.assertGreater(width, 100)
@@ -146,6 +150,51 @@ class SweepTest(unittest.TestCase):
         self.assertEqual(shared50["error"].split(" (stopped")[0], p.stderr.strip().split(" (stopped")[0])
 
 
+class SystemAndStereoColumnsTest(unittest.TestCase):
+    """Both firmware modes with and without the stereo matcher, two frames: the board's frame rate
+    and the matcher's figures are columns, each the single run's, empty where the matcher is off."""
+
+    def test_each_row_has_its_single_run_s_system_and_stereo_figures(self):
+        scratch = tempfile.mkdtemp(prefix="hvp-sweep-test-")
+        try:
+            out = os.path.join(scratch, "sweep")
+            p = sweep("--grid", "fw.pipeline=sequential,overlap", "--grid", "stereo.enable=false,true",
+                      "--frames", "2", "--out", out)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            with open(os.path.join(out, "results.csv")) as f:
+                table = rows(f.read())
+            self.assertEqual(len(table), 4)
+            fps = {}
+            for r in table:
+                # results.csv has the values as config records them (a flag as True / False).
+                settings = {"fw.pipeline": r["fw.pipeline"], "stereo.enable": r["stereo.enable"].lower()}
+                with self.subTest(**settings):
+                    folder = os.path.join(scratch, "single", r["point"])
+                    cmd = [HARRIS_VP, "--quiet", "--save-frames", "none", "--frames", "2", "--out", folder]
+                    for name, value in settings.items():
+                        cmd += ["--set", f"{name}={value}"]
+                    self.assertEqual(subprocess.run(cmd, timeout=120).returncode, 0)
+                    with open(os.path.join(folder, "report.json")) as f:
+                        report = json.load(f)
+                    system = report["system"]
+                    self.assertEqual(float(r["system_fps"]), system["fps"])
+                    self.assertEqual(int(r["frames_dropped"]), system["frames_dropped"])
+                    self.assertEqual(float(r["capture_to_display_ms"]),
+                                     system["latency_ms"]["capture_to_display"]["mean"])
+                    fps[r["fw.pipeline"]] = float(r["system_fps"])
+                    if settings["stereo.enable"] == "true":
+                        self.assertEqual(float(r["stereo_cycles"]), report["stereo"]["cycles"])
+                        self.assertEqual(float(r["stereo_matches"]), report["stereo"]["matches_found"]["mean"])
+                        self.assertEqual(float(r["processing_fps_with_matching"]),
+                                         report["stereo"]["processing_fps_with_matching"])
+                    else:
+                        self.assertEqual((r["stereo_cycles"], r["stereo_matches"]), ("", ""))
+            # The modes differ where they should: the pipelined firmware takes every sensor frame.
+            self.assertGreater(fps["overlap"], 2.5 * fps["sequential"])
+        finally:
+            shutil.rmtree(scratch)
+
+
 class BadSweepTest(unittest.TestCase):
     def setUp(self):
         self.scratch = tempfile.mkdtemp(prefix="hvp-sweep-test-")
@@ -181,6 +230,13 @@ class BadSweepTest(unittest.TestCase):
             json.dump({"grid": {"board.clock_mhz": [50]}, "frame": 2}, f)
         err = self.refused(path)
         self.assertIn("unknown key frame", err)
+
+    def test_a_binary_sweep_file_is_one_line(self):
+        path = os.path.join(self.scratch, "sweep.db")
+        with open(path, "wb") as f:
+            f.write(b"SQLite format 3\x00\xff\xfe\x80" * 8)
+        err = self.refused(path)
+        self.assertIn("sweep.db: not JSON", err)
 
     def test_a_missing_input_is_found_before_anything_runs(self):
         err = self.refused("--grid", "board.clock_mhz=50", "--left", os.path.join(self.scratch, "none.png"),

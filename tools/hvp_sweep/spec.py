@@ -47,6 +47,8 @@ class Sweep:
             raise SweepError(f"{path}: cannot be read ({e.strerror})")
         except json.JSONDecodeError as e:
             raise SweepError(f"{path}: not JSON ({e})")
+        except UnicodeDecodeError:
+            raise SweepError(f"{path}: not JSON (not UTF-8 text: a binary file?)")
         if not isinstance(doc, dict):
             raise SweepError(f"{path}: not a JSON object")
         unknown = sorted(set(doc) - FILE_KEYS)

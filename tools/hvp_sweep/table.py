@@ -25,7 +25,14 @@ def metric_columns(phases=PHASES, kinds=RESOURCES):
     for k in kinds:
         cols += [f"{k}_used", f"{k}_available"]
     cols += ["block_rams_if_ramb18_paired", "fits", "left_corners_found", "left_corners_stored", "right_corners_found", "right_corners_stored"]
+    cols += SYSTEM + STEREO
     return cols
+
+
+# The whole board over the run (report.json `system`): what the firmware mode sustains.
+SYSTEM = ["system_fps", "frames_dropped", "capture_to_corners_ms", "capture_to_display_ms"]
+# The stereo matcher, when the point runs it (report.json `stereo`; empty otherwise).
+STEREO = ["stereo_cycles", "stereo_ms", "stereo_matches", "processing_fps_with_matching"]
 
 
 TAIL = ["status", "exit_code", "error", "wall_s", "git_revision"]
@@ -77,6 +84,18 @@ def metrics(report):
         img = report.get("images", {}).get(side, {})
         m[f"{side}_corners_found"] = img.get("corners_found", {}).get("mean")
         m[f"{side}_corners_stored"] = img.get("corners_stored", {}).get("mean")
+    system = report.get("system", {})
+    m["system_fps"] = system.get("fps")
+    m["frames_dropped"] = system.get("frames_dropped")
+    latency = system.get("latency_ms", {})
+    m["capture_to_corners_ms"] = latency.get("capture_to_corners", {}).get("mean")
+    m["capture_to_display_ms"] = latency.get("capture_to_display", {}).get("mean")
+    stereo = report.get("stereo")
+    if stereo:
+        m["stereo_cycles"] = stereo.get("cycles")
+        m["stereo_ms"] = stereo.get("ms")
+        m["stereo_matches"] = stereo.get("matches_found", {}).get("mean")
+        m["processing_fps_with_matching"] = stereo.get("processing_fps_with_matching")
     return m
 
 
