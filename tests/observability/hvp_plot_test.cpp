@@ -173,6 +173,19 @@ TEST(hvp_plot, a_sequential_frame_has_no_device_lane) {
     EXPECT_TRUE(std::any_of(bars.begin(), bars.end(), [](const bar& b) { return b.name == "capture"; }));
 }
 
+// A failed run's recording (the firmware stopped at its first phase) has frame 0's step but no
+// finished phase: refused with one line before any picture or folder is made.
+TEST(hvp_plot, a_recording_without_a_finished_phase_is_refused_before_anything_is_written) {
+    const fs::path db = scratch("failed.db"), out = scratch("failed"), plots = scratch("failed_plots");
+    const auto r = run_command(std::string(HARRIS_VP) + " --quiet --save-frames none --out " + out.string() +
+                               " --set fw.phase_timeout_us=1 --record " + db.string());
+    ASSERT_EQ(r.status, 1) << r.err;
+    const auto p = run_command(std::string(HVP_PLOT) + " " + db.string() + " -o " + plots.string());
+    EXPECT_EQ(p.status, 2);
+    EXPECT_EQ(p.err, "hvp-plot: the recording has no finished phase\n");
+    EXPECT_FALSE(fs::exists(plots));
+}
+
 TEST(hvp_plot, what_is_not_a_recording_is_refused_with_one_line) {
     const fs::path text = scratch("not.db"), plots = scratch("none");
     hvp::testing::write_file(text, "not a database\n");
