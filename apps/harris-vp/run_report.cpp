@@ -1,6 +1,7 @@
 #include "run_report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string_view>
@@ -340,7 +341,11 @@ std::string run_report::table() const {
         auto mmm = [&](const char* k) {
             const auto& c = im[k];
             std::ostringstream s;
-            s << c["min"].dump() << "/" << c["mean"].dump() << "/" << c["max"].dump();
+            // The mean to one decimal (360.7, not 360.6666667); report.json keeps it whole.
+            char mean[32];
+            const double m = c["mean"].get<double>();
+            std::snprintf(mean, sizeof mean, m == std::floor(m) ? "%.0f" : "%.1f", m);
+            s << c["min"].dump() << "/" << mean << "/" << c["max"].dump();
             return s.str();
         };
         std::snprintf(line, sizeof line, "%-5s image corners (min/mean/max): %s found, %s stored, %s dropped\n",

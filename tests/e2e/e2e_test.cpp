@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -91,6 +92,27 @@ TEST(e2e, a_sequence_gives_one_picture_per_captured_frame) {
     expect_same_corners_as_harris_ref(out, "frame0000", dir / "shot_0.png", dir / "shot_0.png");
     expect_same_corners_as_harris_ref(out, "frame0001", dir / "shot_1.png", dir / "shot_1.png");
     EXPECT_EQ(nlohmann::json::parse(slurp(out / "report.json")).at("frames"), 2);
+}
+
+// The text table's corner counts are report.json's, the mean to one decimal where it is not
+// whole (three pictures with different counts: 401.7, not 401.6666667).
+TEST(e2e, the_table_gives_the_corner_counts_mean_to_one_decimal) {
+    const fs::path dir = scratch("three");
+    fs::create_directories(dir);
+    const char* pictures[3] = {"left01.jpg", "left02.jpg", "left04.jpg"};  // 447, 418 and 340 corners
+    for (int i = 0; i < 3; ++i) fs::copy_file(data_dir + pictures[i], dir / ("shot_" + std::to_string(i) + ".jpg"));
+    const fs::path out = scratch("three_out");
+    const std::string pattern = (dir / "shot_%d.jpg").string();
+    const auto r = run(HARRIS_VP, "--frames 3 --save-frames none --left " + pattern + " --right " + pattern +
+                                      " --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto found = nlohmann::json::parse(slurp(out / "report.json"))["images"]["left"]["corners_found"];
+    const double mean = found["mean"].get<double>();
+    ASSERT_NE(mean, std::floor(mean)) << "the three pictures should give a mean that is not whole";
+    char expected[96];
+    std::snprintf(expected, sizeof expected, "left  image corners (min/mean/max): %d/%.1f/%d found",
+                  found["min"].get<int>(), mean, found["max"].get<int>());
+    EXPECT_NE(r.out.find(expected), std::string::npos) << expected << "\n" << r.out;
 }
 
 TEST(e2e, the_same_run_twice_gives_byte_identical_outputs) {
