@@ -227,6 +227,11 @@ int sc_main(int argc, char** argv) {
     } catch (const std::exception& e) {
         failure = e.what();
     }
+    // The refreshes of the run's idle end, after the last transfer, into the totals and the recording.
+    {
+        const uint64_t end = board.memory.clock_at_or_after(sc_time_stamp());
+        board.memory.engine().settle(board.memory.time_of(end) > sc_time_stamp() && end ? end - 1 : end);
+    }
     if (tf) sc_close_vcd_trace_file(tf);
     if (timeline) try {
             timeline->finish();

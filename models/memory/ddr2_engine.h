@@ -133,6 +133,10 @@ public:
     // Clock at which the controller can issue the next CAS (the end of the last burst slot).
     uint64_t free_at() const { return free_at_; }
     uint64_t next_refresh() const { return next_refresh_; }
+    // Runs the refreshes due at or before `clock` that no transfer has run yet: a refresh falls
+    // due whether or not anyone transfers, and a run's totals (and an observer) should count
+    // those of its idle end too. Changes nothing a later transfer would see differently.
+    void settle(uint64_t clock) { refresh_until(clock); }
     bool row_open(unsigned bank, unsigned* row = nullptr) const;
 
 private:

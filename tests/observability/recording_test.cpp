@@ -81,8 +81,20 @@ void expect_ddr2_agrees(const recording_db& db, const json& report) {
     // A refresh closes every bank with one PRECHARGE ALL.
     EXPECT_EQ(db.integer("SELECT SUM(count) FROM ddr2_commands WHERE command IN ('PRE', 'REF')"),
               d.at("precharges").get<int64_t>());
-    for (const char* c : {"bursts", "row_hits", "row_misses", "row_empty", "activates", "refreshes"})
+    for (const char* c : {"bursts", "row_hits", "row_misses", "row_empty", "activates"})
         EXPECT_EQ(db.integer(std::string("SELECT SUM(") + c + ") FROM ddr2_transfers"), d.at(c).get<int64_t>()) << c;
+    // Refreshes fall due whether or not anyone transfers: those the transfers ran, and those of
+    // the run's idle end after the last one (from its last data on), up to the run's end.
+    EXPECT_EQ(db.integer("SELECT SUM(refreshes) FROM ddr2_transfers") +
+                  db.integer("SELECT COALESCE(SUM(count), 0) FROM ddr2_commands WHERE command = 'REF' AND "
+                             "time_ps >= (SELECT MAX(done_ps) FROM ddr2_transfers)"),
+              d.at("refreshes").get<int64_t>());
+    const int64_t end_ps = db.integer("SELECT value FROM run_info WHERE key = 'end_ps'");
+    const int64_t last_ref_ps =
+        db.integer("SELECT MAX(time_ps + (count - 1) * interval_ps) FROM ddr2_commands WHERE command = 'REF'");
+    // (Issued tRP + 1 clocks after it fell due, so the last may be a few clocks past the end.)
+    EXPECT_LT(last_ref_ps, end_ps + 1000000);
+    EXPECT_GT(last_ref_ps, end_ps - 7800000 - 1000000) << "a refresh is due every 7.8 us (tREFI), to the end";
     for (const char* c : {"queue", "turnaround", "row", "refresh", "pacing", "data", "latency"})
         EXPECT_EQ(db.integer(std::string("SELECT SUM(") + c + "_clocks) FROM ddr2_transfers"),
                   d.at(std::string(c) + "_clocks").get<int64_t>())
