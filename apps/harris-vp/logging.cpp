@@ -13,6 +13,9 @@ using namespace sc_core;
 
 bool debug_level = false;
 std::string first_error;
+// Every warning, shown or not (--quiet, --log-level error): report.json lists them.
+constexpr std::size_t warnings_kept = 20;
+warning_list warnings;
 
 const char* severity_name(const sc_report& r) {
     switch (r.get_severity()) {
@@ -58,6 +61,10 @@ void handler(const sc_report& r, const sc_actions& actions) {
     // sc_stop's own notice; harris-vp says itself how a run ended.
     if (r.get_severity() == SC_INFO && std::string(r.get_msg()).find("Simulation stopped by user") != std::string::npos)
         return;
+    if (r.get_severity() == SC_WARNING) {
+        ++warnings.count;
+        if (warnings.first.size() < warnings_kept) warnings.first.push_back(text_of(r));
+    }
     if (actions & SC_DISPLAY) {
         std::string line = std::string("harris-vp: ") + severity_name(r) + ": ";
         if (debug_level) line += sim_time();
@@ -98,5 +105,7 @@ void install_report_handler(const options& o) {
 }
 
 const std::string& simulation_error() { return first_error; }
+
+const warning_list& warnings_raised() { return warnings; }
 
 }  // namespace hvp::app

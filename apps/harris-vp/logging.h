@@ -11,7 +11,9 @@
 
 #include "options.h"
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace hvp::app {
 
@@ -24,5 +26,13 @@ void install_report_handler(const options& o);
 // The first SC_ERROR reported while the simulation ran ("" when none): the run
 // failed and harris-vp exits with exit_failed after keeping what it finished.
 const std::string& simulation_error();
+
+// The warnings reported so far, whether --quiet or --log-level let them be shown: how many,
+// and the first few lines (as harris-vp prints them, without "harris-vp: warning: ").
+struct warning_list {
+    uint64_t count = 0;
+    std::vector<std::string> first;
+};
+const warning_list& warnings_raised();
 
 }  // namespace hvp::app

@@ -285,6 +285,7 @@ int sc_main(int argc, char** argv) {
         report.set_system(system->json(), system->table());
     }
     report.set_ending(o.frames, signal != 0, failure);
+    report.set_warnings(hvp::app::warnings_raised().count, hvp::app::warnings_raised().first);
     try {
         out->write_atomically("report.json", [&](std::ostream& f) {
             report.write_json(f);

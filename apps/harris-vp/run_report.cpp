@@ -175,6 +175,8 @@ ojson run_report::summary_json() const {
     j["frames_completed"] = frames();
     j["interrupted"] = interrupted_;
     if (!error_.empty()) j["error"] = error_;
+    // Warnings too, which --quiet does not print: a regression run can tell a clean run apart.
+    j["warnings"] = {{"count", warning_count_}, {"first", warnings_}};
     j["mean_of_frames"] = frames();
     double phase_sum_cycles = 0;
     ojson phases, breakdown;

@@ -38,6 +38,11 @@ public:
     void set_totals(const counters& ddr2_whole_run, double wall_seconds, uint64_t sim_clocks);
     // How the run ended: interrupted by a signal, or stopped by an error (its message).
     void set_ending(uint64_t frames_requested, bool interrupted, const std::string& error);
+    // The run's warnings: how many, and the first lines (report.json's "warnings").
+    void set_warnings(uint64_t count, std::vector<std::string> first) {
+        warning_count_ = count;
+        warnings_ = std::move(first);
+    }
     // What the configured architecture occupies on the XC5VLX50 (report.json `resources`).
     void set_resources(const resource_estimate& e) { resources_ = e; }
     // report.json's "config" (each parameter: value and origin) and "provenance"
@@ -90,6 +95,8 @@ private:
 
     double clock_mhz_;
     double ms_per_clock_;
+    uint64_t warning_count_ = 0;
+    std::vector<std::string> warnings_;
     accel_arch arch_;
     unsigned width_, height_;
     std::vector<frame_runs> frames_;  // compact: a long run keeps every frame's phases, not its corners

@@ -173,6 +173,22 @@ TEST(e2e, ddr2_use_adds_up_to_the_ddr2_s_bytes_whatever_the_display_scans) {
     }
 }
 
+// report.json names the run's warnings, which --quiet does not print: none in a default run,
+// the DDR2's overclocking warning for DDR2-400 at 400 MHz (mig.clock_ratio=4).
+TEST(e2e, report_json_names_the_warnings_quiet_did_not_print) {
+    const fs::path clean = scratch("warn_none"), over = scratch("warn_over");
+    ASSERT_EQ(run(HARRIS_VP, "--quiet --save-frames none --out " + clean.string()).status, 0);
+    const auto r = run(HARRIS_VP, "--quiet --save-frames none --set mig.clock_ratio=4 --out " + over.string());
+    ASSERT_EQ(r.status, 0);
+    EXPECT_EQ(r.err, "");
+    const auto none = nlohmann::json::parse(slurp(clean / "report.json"))["warnings"];
+    EXPECT_EQ(none["count"], 0);
+    EXPECT_TRUE(none["first"].empty());
+    const auto w = nlohmann::json::parse(slurp(over / "report.json"))["warnings"];
+    EXPECT_GE(w["count"].get<int>(), 1);
+    EXPECT_EQ(w["first"].at(0), "ml501.ddr2: clock faster than the grade allows");
+}
+
 TEST(e2e, bad_input_gives_one_line_and_status_2) {
     const fs::path empty_dir = scratch("empty_dir");
     fs::create_directories(empty_dir);

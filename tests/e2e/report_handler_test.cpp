@@ -57,6 +57,27 @@ TEST(report_handler, errors_are_shown_even_when_quiet) {
     EXPECT_EQ(err.find("[", 0), std::string::npos) << err;  // --quiet: not the debug form
 }
 
+// Warnings that --quiet does not print are still counted, the first 20 kept word for word.
+struct warning_source : sc_module {
+    SC_CTOR(warning_source) { SC_THREAD(run); }
+    void run() {
+        for (int i = 0; i < 25; ++i) {
+            wait(1, SC_US);
+            SC_REPORT_WARNING("hvp/ddr2", ("top.ddr2: warning " + std::to_string(i)).c_str());
+        }
+    }
+};
+
+TEST(report_handler, warnings_are_counted_and_kept_even_when_quiet) {
+    warning_source s("ddr2");
+    EXPECT_EQ(run_with(at("warning", true)), "");
+    const auto& w = hvp::app::warnings_raised();
+    EXPECT_EQ(w.count, 25u);
+    ASSERT_EQ(w.first.size(), 20u);
+    EXPECT_EQ(w.first.front(), "top.ddr2: warning 0");
+    EXPECT_EQ(w.first.back(), "top.ddr2: warning 19");
+}
+
 TEST(report_handler, at_debug_the_line_has_the_time_file_and_process) {
     failing_source s("sensor");
     const std::string err = run_with(at("debug"));
