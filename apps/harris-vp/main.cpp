@@ -166,11 +166,19 @@ int sc_main(int argc, char** argv) {
         if (signals) signals->phase_done();
         if (recording) recording->phase_done(st);
     });
-    board.stereo.on_run_start([&] { report.stereo_started(clock_now()); });
+    board.stereo.on_run_start([&] {
+        report.stereo_started(clock_now());
+        if (timeline) timeline->stereo_started();
+        if (signals) signals->stereo_busy(true);
+        if (recording) recording->stereo_started();
+    });
     uint64_t stereo_bytes = 0;
     board.stereo.on_run_done([&](const hvp::stereo_stats& st) {
         report.stereo_done(st, clock_now());
         stereo_bytes += st.bytes_read;
+        if (timeline) timeline->stereo_done(st);
+        if (signals) signals->stereo_busy(false);
+        if (recording) recording->stereo_done(st);
     });
     // The accelerator's rows, the firmware's steps and the DDR2's commands reach their
     // hooks only for those who ask for them: without, a run costs a null check each.

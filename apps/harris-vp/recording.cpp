@@ -42,6 +42,9 @@ CREATE TABLE phases (id INTEGER PRIMARY KEY, frame INTEGER, phase TEXT, image TE
   transactions INTEGER, occupancy REAL);
 CREATE TABLE accel_rows (phase_id INTEGER, row INTEGER, begin_ps INTEGER, end_ps INTEGER,
   fill_wait INTEGER, compute INTEGER, drain INTEGER, stall INTEGER);
+CREATE TABLE stereo_runs (frame INTEGER, algorithm TEXT, begin_ps INTEGER, end_ps INTEGER, clocks INTEGER,
+  busy INTEGER, ddr2_wait INTEGER, rows_read INTEGER, bytes_read INTEGER, left_corners INTEGER,
+  right_corners INTEGER, matches_found INTEGER, matches_stored INTEGER, occupancy REAL);
 CREATE TABLE interrupts (time_ps INTEGER, line TEXT, level INTEGER);
 CREATE TABLE windows (begin_ps INTEGER PRIMARY KEY, end_ps INTEGER, ddr2_read_bytes REAL,
   ddr2_write_bytes REAL, ddr2_read_mb_s REAL, ddr2_write_mb_s REAL, ddr2_utilisation REAL, ddr2_queue REAL,
@@ -181,7 +184,7 @@ struct run_recording::state {
     database db;
     bool created;               // the pragmas and the schema, before the statements that need them
     uint64_t clock_ps, tck_ps;  // system and memory clock periods
-    statement tx_row, ddr2_row, command_row, step_row, phase_row, accel_row, irq_row, window_row;
+    statement tx_row, ddr2_row, command_row, step_row, phase_row, accel_row, stereo_row, irq_row, window_row;
     window_counters windows;
     ddr2_window_feed feed;
     ddr2_stats last_ddr2;  // the engine's counters after the last transfer
@@ -220,7 +223,7 @@ struct run_recording::state {
     int64_t step_ids = 0, frame = -1;
     int64_t phase_id = 0;
     uint32_t phase = 0, image = 0;
-    uint64_t phase_begin = 0;
+    uint64_t phase_begin = 0, stereo_begin = 0;
     bool irq_high[hvp::board::IRQ_COUNT] = {};
 
     state(const std::string& p, hvp::ml501_board& b, uint64_t window_ps)
@@ -236,6 +239,7 @@ struct run_recording::state {
           step_row(db, "INSERT INTO steps VALUES (?,?,?,?,?,?)"),
           phase_row(db, "INSERT INTO phases VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)"),
           accel_row(db, "INSERT INTO accel_rows VALUES (?,?,?,?,?,?,?,?)"),
+          stereo_row(db, "INSERT INTO stereo_runs VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?)"),
           irq_row(db, "INSERT INTO interrupts VALUES (?,?,?)"),
           window_row(db, "INSERT INTO windows VALUES (?,?,?,?,?,?,?,?,?,?,?)"),
           windows(window_ps),
@@ -415,6 +419,30 @@ void run_recording::phase_done(const hvp::phase_stats& p) {
         .add(p.bytes_written)
         .add(p.transactions)
         .add(p.occupancy())
+        .insert();
+}
+
+void run_recording::stereo_started() { s_->stereo_begin = now_ps(); }
+
+void run_recording::stereo_done(const hvp::stereo_stats& r) {
+    auto& st = *s_;
+    if (st.frame < 0)
+        st.stereo_row.null();
+    else
+        st.stereo_row.add(st.frame);
+    st.stereo_row.add(r.relaxation ? "relaxation" : "search")
+        .add(st.stereo_begin)
+        .add(now_ps())
+        .add(r.cycles)
+        .add(r.busy)
+        .add(r.mem_wait)
+        .add(r.rows_read)
+        .add(r.bytes_read)
+        .add(r.left_corners)
+        .add(r.right_corners)
+        .add(r.matches_found)
+        .add(r.matches_stored)
+        .add(r.occupancy())
         .insert();
 }
 

@@ -26,6 +26,7 @@
 namespace hvp {
 class ml501_board;
 struct phase_stats;
+struct stereo_stats;
 }  // namespace hvp
 
 namespace hvp::app {
@@ -53,6 +54,9 @@ public:
     void phase_started(uint32_t phase, uint32_t image);
     void row_done(const hvp::row_span& row);
     void phase_done(const hvp::phase_stats& st);
+    // The stereo matcher's run: a row of stereo_runs.
+    void stereo_started();
+    void stereo_done(const hvp::stereo_stats& st);
     // A frame is done: its rows are committed (one SQL transaction a frame).
     void frame_done(uint64_t frame);
     // Closes what is open, writes the counters left, the run's end and the indexes;

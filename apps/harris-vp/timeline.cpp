@@ -105,7 +105,7 @@ uint64_t trace_event_writer::finish(uint64_t ps) {
 
 namespace {
 
-enum track : int { firmware = 1, accelerator, cmod, display, interrupts, accelerator_rows, cmod_copies };
+enum track : int { firmware = 1, accelerator, cmod, display, interrupts, accelerator_rows, cmod_copies, stereo };
 
 bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
@@ -119,6 +119,7 @@ struct board_timeline::state {
     uint64_t window_ps = 0, window_read = 0, window_written = 0;
     bool irq_high[hvp::board::IRQ_COUNT] = {};
     const bool rows;
+    bool stereo_named = false;
     uint64_t phase_begin = 0, clock_ps;
     std::string phase;           // "SOGP left", for the rows' names
     int64_t capture_frame = -1;  // the frame of the capture in progress, for its flow's start
@@ -275,6 +276,32 @@ void board_timeline::phase_done(const hvp::phase_stats& st) {
                                  {"bytes_read", st.bytes_read},
                                  {"bytes_written", st.bytes_written}};
     s_->w.end(accelerator, t, args.dump());
+}
+
+void board_timeline::stereo_started() {
+    const uint64_t t = state::now();
+    s_->sample_ddr2(t);
+    if (!s_->stereo_named) s_->w.name_track(stereo, "stereo matcher: runs", accelerator);
+    s_->stereo_named = true;
+    s_->w.begin(stereo, "stereo matching", t);
+}
+
+void board_timeline::stereo_done(const hvp::stereo_stats& st) {
+    const uint64_t t = state::now();
+    s_->sample_ddr2(t);
+    if (!s_->w.open(stereo)) return;
+    s_->flow_point('t', stereo, t);
+    const nlohmann::json args = {{"frame", s_->frame},
+                                 {"algorithm", st.relaxation ? "relaxation" : "search"},
+                                 {"clocks", st.cycles},
+                                 {"occupancy", st.occupancy()},
+                                 {"ddr2_wait", st.mem_wait},
+                                 {"left_corners", st.left_corners},
+                                 {"right_corners", st.right_corners},
+                                 {"matches_found", st.matches_found},
+                                 {"matches_stored", st.matches_stored},
+                                 {"bytes_read", st.bytes_read}};
+    s_->w.end(stereo, t, args.dump());
 }
 
 uint64_t board_timeline::finish() {

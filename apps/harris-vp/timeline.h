@@ -1,7 +1,7 @@
 // harris-vp --timeline FILE.json: the run over simulated time as Chrome's trace-event
 // JSON (its "JSON Object Format"), which ui.perfetto.dev and chrome://tracing open.
 // One track per model and initiator: the firmware's steps on the controller's track,
-// the accelerator's phases, the CMOD's captures and its frame-buffer copies (two tracks:
+// the accelerator's phases, the stereo matcher's runs, the CMOD's captures and its frame-buffer copies (two tracks:
 // the pipelined firmware copies one frame while the next is captured), the display's presents, the
 // interrupt lines as instants; counters for the DDR2's bandwidth and the accelerator's
 // occupancy; a flow per frame from its capture through its phases to its present.
@@ -24,6 +24,7 @@ namespace hvp {
 class ml501_board;
 struct phase_stats;
 struct row_span;
+struct stereo_stats;
 }  // namespace hvp
 
 namespace hvp::app {
@@ -92,6 +93,10 @@ public:
     // One of the phase's rows (the accelerator's on_row hook), when the timeline has rows.
     void row_done(const hvp::row_span& row);
     void phase_done(const hvp::phase_stats& st);
+    // The stereo matcher's run (its on_run_start / on_run_done hooks): a track of its own,
+    // named at its first run.
+    void stereo_started();
+    void stereo_done(const hvp::stereo_stats& st);
     // Writes the end of the file; returns its size in bytes.
     uint64_t finish();
 

@@ -15,6 +15,7 @@ vcd_signals::vcd_signals(sc_core::sc_trace_file* tf, hvp::ml501_board& board, ui
     : board_(board),
       accel_busy_("trace_accel_busy"),
       module_busy_{signal<bool>("trace_sogp_busy"), signal<bool>("trace_cm_busy"), signal<bool>("trace_nms_busy")},
+      stereo_busy_("trace_stereo_busy"),
       accel_phase_("trace_accel_phase"),
       accel_image_("trace_accel_image"),
       cmod_state_("trace_cmod_state"),
@@ -32,7 +33,8 @@ vcd_signals::vcd_signals(sc_core::sc_trace_file* tf, hvp::ml501_board& board, ui
     sc_trace(tf, accel_image_, "accel_image");  // 0 left, 1 right
     static const char* const module[3] = {"sogp_busy", "cm_busy", "nms_busy"};
     for (int m = 0; m < 3; ++m) sc_trace(tf, module_busy_[m], module[m]);
-    sc_trace(tf, cmod_state_, "cmod_state");  // 0 idle, 1 capturing, 2 blitting (a copy first)
+    sc_trace(tf, stereo_busy_, "stereo_busy");  // the stereo matcher, START to done
+    sc_trace(tf, cmod_state_, "cmod_state");    // 0 idle, 1 capturing, 2 blitting (a copy first)
     sc_trace(tf, cmod_capturing_, "cmod_capturing");
     sc_trace(tf, cmod_blitting_, "cmod_blitting");
     static const char* const vsync[2] = {"vsync_left", "vsync_right"};

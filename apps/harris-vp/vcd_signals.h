@@ -1,5 +1,5 @@
 // What harris-vp --trace adds to the VCD beside the interrupt lines: the accelerator's
-// busy flag, phase and image and each of its modules' busy flags, the CMOD's state,
+// busy flag, phase and image and each of its modules' busy flags, the stereo matcher's, the CMOD's state,
 // each camera's VSYNC and row count, and the DDR2's bandwidth and utilisation over
 // windows of `record.window_us`, as signals that only the trace reads (no process
 // waits on them, so no figure of the run changes). docs/observability.md lists them.
@@ -23,6 +23,8 @@ public:
     vcd_signals(sc_core::sc_trace_file* tf, hvp::ml501_board& board, uint64_t window_ps);
     void phase_started(uint32_t phase, uint32_t image);
     void phase_done();
+    // The stereo matcher runs (its on_run_start) or is done (on_run_done).
+    void stereo_busy(bool busy) { stereo_busy_.write(busy); }
     // A capture or a frame-buffer copy begins at the firmware's step of that name (the
     // sequential firmware) or its work_begins (the pipelined one) and ends at the CMOD's done
     // hook. The two can run at once in the pipelined firmware: cmod_capturing and
@@ -43,7 +45,7 @@ private:
     void show_cmod_state(bool capture, bool blit);
 
     hvp::ml501_board& board_;
-    signal<bool> accel_busy_, module_busy_[3];
+    signal<bool> accel_busy_, module_busy_[3], stereo_busy_;
     signal<uint32_t> accel_phase_, accel_image_, cmod_state_;
     signal<bool> cmod_capturing_, cmod_blitting_;
     bool capturing_ = false, blitting_ = false;  // what those signals are being set to

@@ -7,10 +7,13 @@
 #include "test_files.h"
 
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <filesystem>
+#include <iterator>
+#include <sstream>
 
 namespace fs = std::filesystem;
 using hvp::testing::recording_db;
@@ -211,6 +214,59 @@ TEST(recording, pipelined_run_agrees_with_the_report_and_changes_no_figure) {
     EXPECT_GT(db.integer("SELECT COUNT(*) FROM steps c JOIN phases p ON p.frame = c.frame - 1 "
                          "WHERE c.name = 'capture' AND c.begin_ps < p.begin_ps AND c.end_ps > p.end_ps"),
               0);
+}
+
+// The stereo matcher is observable like the accelerator, in both firmware modes: a row of
+// stereo_runs a frame, a slice a run on its own timeline track, a stereo_busy signal in the VCD,
+// each agreeing with report.json's "stereo", and none of them changes a figure.
+TEST(recording, the_stereo_matcher_s_runs_are_recorded_on_the_timeline_and_in_the_vcd) {
+    const std::string data = "/usr/share/doc/opencv-doc/examples/data/";
+    for (const char* mode : {"sequential", "overlap"}) {
+        SCOPED_TRACE(mode);
+        const std::string name = std::string("stereo_") + mode;
+        const fs::path file = scratch(name + ".db"), timeline = scratch(name + ".json"), vcd = scratch(name + ".vcd");
+        const std::string args = std::string("--frames 2 --set stereo.enable=true --set fw.pipeline=") + mode +
+                                 " --left " + data + "aloeL.jpg --right " + data + "aloeR.jpg";
+        const json report =
+            recorded_run(name, args + " --timeline " + timeline.string() + " --trace " + vcd.string(), file);
+        const json& stereo = report.at("stereo");
+        recording_db db(file);
+        EXPECT_EQ(db.integer("SELECT COUNT(*) FROM stereo_runs"), 2);
+        EXPECT_EQ(db.integer("SELECT COUNT(DISTINCT frame) FROM stereo_runs"), 2);
+        EXPECT_EQ(db.value("SELECT AVG(clocks) FROM stereo_runs"), stereo.at("cycles").get<double>());
+        EXPECT_EQ(db.integer("SELECT SUM(matches_found) FROM stereo_runs"),
+                  stereo.at("matches_found").at("total").get<int64_t>());
+        EXPECT_EQ(db.integer("SELECT COUNT(*) FROM stereo_runs WHERE end_ps - begin_ps != clocks * 10000"), 0);
+        EXPECT_EQ(db.integer("SELECT SUM(bytes_read) FROM stereo_runs"),
+                  report.at("system").at("ddr2_use").at("stereo_matcher").at("bytes").get<int64_t>());
+        // The timeline: its own track, a slice a run of the run's clocks (in us at 100 MHz).
+        const json events = json::parse(slurp(timeline)).at("traceEvents");
+        int64_t track = -1;
+        for (const auto& e : events)
+            if (e.value("ph", "") == "M" && e.at("args").value("name", "") == "stereo matcher: runs")
+                track = e.at("tid").get<int64_t>();
+        ASSERT_GE(track, 0);
+        std::vector<double> slices;
+        for (const auto& e : events)
+            if (e.value("ph", "") == "X" && e.value("tid", int64_t(-1)) == track) {
+                EXPECT_EQ(e.at("name"), "stereo matching");
+                EXPECT_NEAR(e.at("dur").get<double>(), e.at("args").at("clocks").get<double>() / 100.0, 1e-6);
+                slices.push_back(e.at("dur").get<double>());
+            }
+        EXPECT_EQ(slices.size(), 2u);
+        // The VCD: stereo_busy rises once a frame ("$var wire 1 <id> stereo_busy $end", then "1<id>").
+        std::istringstream lines(slurp(vcd));
+        std::string line, id;
+        std::size_t rises = 0;
+        while (std::getline(lines, line)) {
+            std::istringstream words(line);
+            std::vector<std::string> w{std::istream_iterator<std::string>(words), {}};
+            if (w.size() >= 5 && w[0] == "$var" && w[4] == "stereo_busy") id = w[3];
+            if (!id.empty() && line == "1" + id) ++rises;
+        }
+        EXPECT_FALSE(id.empty());
+        EXPECT_EQ(rises, 2u);
+    }
 }
 
 TEST(recording, a_file_that_cannot_be_written_is_refused_before_the_run) {
