@@ -19,6 +19,12 @@ mig_config mig_for(const board_config& c) {
     m.controller_clock = period_of(c.clock_mhz);
     m.clock_ratio = c.mig_clock_ratio;
     m.sync_quantum = period_of(c.clock_mhz) * double(c.mig_sync_quantum_clocks);
+    m.burst_length = c.mig_burst_length;
+    m.posted_writes = c.mig_posted_writes;
+    m.wdf_depth = c.mig_wdf_depth;
+    m.cmd_latency = c.mig_cmd_latency;
+    m.read_latency = c.mig_read_latency;
+    m.policy.refresh = c.ddr2_refresh;
     return m;
 }
 

@@ -149,6 +149,19 @@ config::registry make() {
                   "time order: an access this many system clocks or more ahead of its initiator's time waits until it "
                   "is this close, so that other initiators' earlier accesses are served first (0: call order)",
                   "model choice (docs/memory.md)"));
+    const char* ug086 = "Xilinx MIG user guide (UG086); docs/memory.md";
+    r.add(integer("mig.burst_length", b.mig_burst_length, "", 4, 8, "DDR2 burst length: 4 (BL4) or 8 (BL8)", ug086));
+    r.add(boolean("mig.posted_writes", b.mig_posted_writes,
+                  "a write returns once the write-data FIFO has its data (false: once it is on the memory bus)",
+                  ug086));
+    r.add(integer("mig.wdf_depth", b.mig_wdf_depth, "words", 2, 4096, "write-data FIFO depth, 128-bit words", ug086));
+    r.add(integer("mig.cmd_latency_clocks", b.mig_cmd_latency, "memory clocks", 0, 1000,
+                  "the MIG's pipeline from its user interface to the controller (the paper gives none)", ug086));
+    r.add(integer("mig.read_latency_clocks", b.mig_read_latency, "memory clocks", 0, 1000,
+                  "the MIG's pipeline from the memory bus to the read data's valid (the paper gives none)", ug086));
+    r.add(boolean("ddr2.refresh", b.ddr2_refresh,
+                  "the refresh counter runs (an AUTO REFRESH every tREFI); false: none, as a what-if",
+                  "Micron MT47H32M16 datasheet (tREFI 7.8 us)"));
     r.add(integer("sensor.xclk_hz", b.sensor_xclk_hz, "Hz", 10000000, 48000000, "both OV7720s' XCLK",
                   "OV7720 datasheet (typical 24 MHz)"));
     r.add(integer("sensor.right.phase_offset_ns", uint64_t(b.right_sensor_offset.to_seconds() * 1e9 + 0.5), "ns", 0,
@@ -244,6 +257,12 @@ void apply(const config::settings& s, board_config& b, fw::job_config& j) {
     b.memory_grade = find_ddr2_grade(s.choice("ddr2.grade"));
     b.mig_clock_ratio = unsigned(s.integer("mig.clock_ratio"));
     b.mig_sync_quantum_clocks = s.integer("mig.sync_quantum_clocks");
+    b.mig_burst_length = unsigned(s.integer("mig.burst_length"));
+    b.mig_posted_writes = s.flag("mig.posted_writes");
+    b.mig_wdf_depth = unsigned(s.integer("mig.wdf_depth"));
+    b.mig_cmd_latency = unsigned(s.integer("mig.cmd_latency_clocks"));
+    b.mig_read_latency = unsigned(s.integer("mig.read_latency_clocks"));
+    b.ddr2_refresh = s.flag("ddr2.refresh");
     b.sensor_xclk_hz = s.integer("sensor.xclk_hz");
     b.right_sensor_offset = sc_core::sc_time(double(s.integer("sensor.right.phase_offset_ns")), sc_core::SC_NS);
     b.dvi_refresh_always = s.flag("display.refresh_always");
@@ -297,6 +316,8 @@ std::string board_problem(const config::settings& s) {
     if (!valid_data_buffer_bits(unsigned(bits)))
         return "accel.data_buffer_bits=" + std::to_string(bits) +
                " is not a multiple of 256 (a data buffer holds whole 256-bit DDR2 bursts)";
+    if (const uint64_t bl = s.integer("mig.burst_length"); bl != 4 && bl != 8)
+        return "mig.burst_length=" + std::to_string(bl) + " is not 4 or 8 (DDR2 has BL4 and BL8)";
     return "";
 }
 

@@ -148,6 +148,31 @@ TEST(params, the_sensor_clock_moves_the_capture_not_the_accelerator) {
     EXPECT_EQ(slow["config"]["sensor.xclk_hz"], json({{"value", 12000000}, {"origin", "command line"}}));
 }
 
+// The MIG's and the DDR2's own knobs reach the models, each moving the figure its mechanism
+// moves, and none changes a corner: no refresh runs with ddr2.refresh=false; BL8 moves a row in
+// half the bursts (a partial burst at a field's end is a whole one); writes that wait for the
+// memory bus, a longer MIG pipeline and a shallower write-data FIFO each slow the phases.
+TEST(params, the_memory_parameters_reach_the_mig_and_the_ddr2) {
+    const json base = report("mem_base", "");
+    const auto whole = [](const json& j, const char* k) { return j["ddr2"]["whole_run"][k].get<uint64_t>(); };
+    const auto clocks = [](const json& j) { return j["total_cycles"].get<double>(); };
+    const json no_refresh = report("mem_no_refresh", "--set ddr2.refresh=false");
+    EXPECT_GT(whole(base, "refreshes"), 0u);
+    EXPECT_EQ(whole(no_refresh, "refreshes"), 0u);
+    EXPECT_LT(clocks(no_refresh), clocks(base));
+    const json bl8 = report("mem_bl8", "--set mig.burst_length=8");
+    EXPECT_LT(whole(bl8, "bursts"), whole(base, "bursts") * 6 / 10);
+    EXPECT_GT(whole(bl8, "bursts"), whole(base, "bursts") * 4 / 10);
+    EXPECT_EQ(whole(bl8, "bytes_read"), whole(base, "bytes_read"));
+    for (const char* args : {"--set mig.posted_writes=false", "--set mig.read_latency_clocks=5",
+                             "--set mig.cmd_latency_clocks=5", "--set mig.wdf_depth=4"}) {
+        const json j = report(std::string("mem_") + std::to_string(std::string(args).size()), args);
+        EXPECT_GT(clocks(j), clocks(base)) << args;
+        EXPECT_EQ(j["images"], base["images"]) << args;
+    }
+    for (const json* j : {&no_refresh, &bl8}) EXPECT_EQ((*j)["images"], base["images"]);
+}
+
 // The right sensor's largest offset still gives a run in both firmware modes: its first frame
 // starts within the first capture's timeout. The first capture ends later by the offset.
 TEST(params, the_largest_right_sensor_offset_runs_in_both_modes) {
@@ -224,6 +249,7 @@ TEST(params, every_refusal_is_exit_2_and_one_line_before_anything_runs) {
         {"--set accel.data_buffer_bits=300",
          "accel.data_buffer_bits=300 is not a multiple of 256 (a data buffer holds whole 256-bit DDR2 bursts)"},
         {"--set accel.data_buffer_bits=128", "--set accel.data_buffer_bits=128 is outside 256..4096"},
+        {"--set mig.burst_length=6", "mig.burst_length=6 is not 4 or 8 (DDR2 has BL4 and BL8)"},
         {"--config " + unknown.string(),
          "--config " + unknown.string() + ": board.clock_hz is not a parameter (did you mean board.clock_mhz?)"},
         {"--config " + twice.string(), "--config " + twice.string() + ": board.clock_mhz is given twice"},
