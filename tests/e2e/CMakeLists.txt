@@ -30,7 +30,7 @@ hvp_add_gtest(timeline_tests e2e SOURCES timeline_test.cpp LIBS hvp_test_files n
 target_compile_definitions(timeline_tests PRIVATE HARRIS_VP="$<TARGET_FILE:harris-vp>")
 add_dependencies(timeline_tests harris-vp)
 hvp_add_gtest(params_tests e2e SOURCES params_test.cpp LIBS opencv_imgcodecs hvp_test_files nlohmann_json::nlohmann_json)
-target_compile_definitions(params_tests PRIVATE HARRIS_VP="$<TARGET_FILE:harris-vp>")
+target_compile_definitions(params_tests PRIVATE HARRIS_VP="$<TARGET_FILE:harris-vp>" SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(params_tests harris-vp)
 # sensor.resolution=qvga end to end against harris-ref --qvga.
 hvp_add_gtest(qvga_e2e_tests e2e SOURCES qvga_test.cpp LIBS hvp_pixels opencv_imgcodecs hvp_test_files nlohmann_json::nlohmann_json)

@@ -99,6 +99,36 @@ TEST(params, list_params_names_every_parameter_the_report_records) {
     EXPECT_EQ(j["config"]["fw.threshold"]["value"], 1024);
 }
 
+// docs/parameters.md's table is the listing a user reads without running the program: every
+// parameter --list-params names is a row of it with the same type and default, and no row names
+// a parameter that is not (a knob added or renamed without its documentation fails here).
+TEST(params, the_parameters_page_lists_every_parameter_with_its_type_and_default) {
+    const auto r = vp("--list-params");
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::map<std::string, std::pair<std::string, std::string>> listed, documented;
+    const auto rows = lines(r.out);
+    for (size_t i = 1; i < rows.size(); ++i) {
+        std::istringstream in(rows[i]);
+        std::string name, type, def;
+        in >> name >> type >> def;
+        listed[name] = {type, def};
+    }
+    std::istringstream page(slurp(fs::path(SOURCE_DIR) / "docs/parameters.md"));
+    for (std::string line; std::getline(page, line);) {
+        if (line.rfind("| `", 0) != 0) continue;
+        std::vector<std::string> cells;
+        for (size_t at = 1, bar; (bar = line.find('|', at)) != std::string::npos; at = bar + 1) {
+            std::string c = line.substr(at, bar - at);
+            c.erase(0, c.find_first_not_of(' '));
+            c.erase(c.find_last_not_of(' ') + 1);
+            cells.push_back(c);
+        }
+        ASSERT_GE(cells.size(), 3u) << line;
+        documented[cells[0].substr(1, cells[0].size() - 2)] = {cells[1], cells[2]};
+    }
+    EXPECT_EQ(documented, listed);
+}
+
 TEST(params, set_gives_the_same_run_as_its_shorthand) {
     EXPECT_EQ(figures(report("clock_set", "--set board.clock_mhz=123")),
               figures(report("clock_short", "--clock-mhz 123")));
