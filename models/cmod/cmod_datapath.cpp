@@ -41,8 +41,11 @@ void cmod_datapath::error(const std::string& why) {
 void cmod_datapath::write_ctrl(uint32_t v) {
     using namespace cmod_regs;
     const auto l = layout::layout_for(width_);
-    const bool size_ok =
-        width_ >= 1 && width_ <= 2048 && height_ >= 1 && height_ <= board::max_image_rows && stride_ >= l.used_bytes;
+    // A capture's rows must leave room for the fields the accelerator adds (row_layout.h); a
+    // blit reads only the raw field.
+    const bool dims_ok = width_ >= 1 && width_ <= 2048 && height_ >= 1 && height_ <= board::max_image_rows;
+    const bool size_ok = dims_ok && stride_ >= l.used_bytes;
+    const bool blit_size_ok = dims_ok && stride_ >= l.raw_offset + l.raw_bytes;
     if ((v & CTRL_ABORT) && (status_ & STATUS_CAPTURING)) {
         armed_[0] = armed_[1] = false;
         started_[0] = started_[1] = false;
@@ -76,7 +79,7 @@ void cmod_datapath::write_ctrl(uint32_t v) {
     }
     if (v & CTRL_BLIT) {
         if (status_ & STATUS_BLITTING) return error("blit started while one runs");
-        if (!size_ok) return error("blit: bad WIDTH, HEIGHT or ROW_STRIDE");
+        if (!blit_size_ok) return error("blit: bad WIDTH, HEIGHT or ROW_STRIDE");
         if (blit_dst_ % 16) return error("blit: BLIT_DST is not 16-byte aligned");
         if (blit_stride_ && (blit_stride_ % 16 || blit_stride_ < width_ * 2))
             return error("blit: BLIT_STRIDE " + std::to_string(blit_stride_) +

@@ -69,8 +69,13 @@ struct bench : sc_module {
     // One sensor period on both cameras, the right one `lag` behind; every byte of a row is
     // the period's number, so an image shows which period it came from. `at(t)` is called
     // at each time step, before the rows due then.
+    // The bytes of every row (default: each the period's number).
+    std::function<void(std::vector<uint8_t>&, uint64_t)> fill;
     void period(uint64_t p, const std::function<void(sc_time)>& at = nullptr) {
-        std::fill(row.begin(), row.end(), uint8_t(p));
+        if (fill)
+            fill(row, p);
+        else
+            std::fill(row.begin(), row.end(), uint8_t(p));
         const sc_time t0 = sc_time_stamp();
         auto step = [&](sc_time t) {
             if (t > sc_time_stamp()) wait(t - sc_time_stamp());
@@ -182,6 +187,64 @@ TEST(cmod, a_capture_keeps_the_registers_it_started_with) {
     for (uint32_t base : {0x80000u, 0xC0000u})
         for (unsigned k = 0; k < l.raw_bytes; ++k)
             ASSERT_EQ(b.ddr.bytes[base + k], 0) << "nothing written at 0x" << std::hex << base;
+}
+
+// The byte order of the camera's 16-bit words: high byte first unless CTRL.LSB_FIRST (the
+// sensor's COM3[3]); both sides must agree. The bytes 0x12, 0x34 are the pixel 0x1234 (bit 15
+// cleared: 0x1234) high byte first, 0x3412 low byte first.
+TEST(cmod, lsb_first_takes_the_camera_s_words_low_byte_first) {
+    bench b("b");
+    b.fill = [](std::vector<uint8_t>& row, uint64_t) {
+        for (std::size_t i = 0; i < row.size(); i += 2) row[i] = 0x12, row[i + 1] = 0x34;
+    };
+    hvp::testing::run([&] {
+        b.set_up(0x00000, 0x40000);
+        b.drivers(true);
+        b.port.write(cm::CTRL, cm::CTRL_CAPTURE | cm::CTRL_DISCARD_IDLE);
+        b.period(1);
+        b.period(2);
+        b.set_up(0x80000, 0xC0000);
+        b.port.write(cm::STATUS, cm::STATUS_DONE_CAPTURE);
+        b.port.write(cm::CTRL, cm::CTRL_CAPTURE | cm::CTRL_DISCARD_IDLE | cm::CTRL_LSB_FIRST);
+        b.period(3);
+        b.period(4);
+        EXPECT_TRUE(b.port.read(cm::STATUS) & cm::STATUS_DONE_CAPTURE);
+    });
+    const auto l = hvp::layout::layout_for(width);
+    std::vector<uint16_t> px(width);
+    for (const auto& [base, want] :
+         {std::pair{0x00000u, 0x1234}, {0x40000u, 0x1234}, {0x80000u, 0x3412}, {0xC0000u, 0x3412}}) {
+        hvp::layout::unpack_raw(&b.ddr.bytes[base + l.raw_offset], width, px.data());
+        EXPECT_EQ(px[0], want) << std::hex << base;
+        EXPECT_EQ(px[width - 1], want) << std::hex << base;
+    }
+}
+
+// A blit reads only each row's raw field: a 1024-pixel image (the 1024x768 display mode) whose
+// rows are 8 KB apart is copied, though its SOGP and CM fields would not fit 8 KB.
+TEST(cmod, a_blit_needs_a_row_stride_for_the_raw_field_only) {
+    bench b("b");
+    constexpr unsigned wide = 1024;
+    hvp::testing::run([&] {
+        std::vector<uint16_t> px(wide);
+        for (unsigned x = 0; x < wide; ++x) px[x] = uint16_t(x & 0x7FFF);
+        const auto l = hvp::layout::layout_for(wide);
+        for (unsigned r = 0; r < 2; ++r) hvp::layout::pack_raw(px.data(), wide, &b.ddr.bytes[r * 8192 + l.raw_offset]);
+        b.port.write(cm::ROW_STRIDE, 8192);
+        b.port.write(cm::WIDTH, wide);
+        b.port.write(cm::HEIGHT, 2);
+        b.port.write(cm::BLIT_SRC, 0);
+        b.port.write(cm::BLIT_DST, 0x80000);
+        b.port.write(cm::CTRL, cm::CTRL_BLIT);
+        wait(1, SC_MS);
+        EXPECT_EQ(b.port.read(cm::STATUS) & (cm::STATUS_DONE_BLIT | cm::STATUS_ERROR), cm::STATUS_DONE_BLIT);
+    });
+    for (unsigned r = 0; r < 2; ++r)
+        for (unsigned x : {0u, 1u, 640u, wide - 1}) {
+            uint16_t v;
+            std::memcpy(&v, &b.ddr.bytes[0x80000 + (r * wide + x) * 2], 2);
+            EXPECT_EQ(v, x) << r << " " << x;
+        }
 }
 
 }  // namespace
