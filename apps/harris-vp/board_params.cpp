@@ -183,8 +183,11 @@ config::registry make() {
                   "OV7720 datasheet"));
     r.add(integer("fw.phase_timeout_us", j.phase_timeout_us, "us", 1, 100000000,
                   "how long the firmware waits for an accelerator phase", "assumption"));
-    r.add(integer("fw.capture_timeout_us", j.capture_timeout_us, "us", 1, 100000000,
-                  "how long the firmware waits for a stereo capture", "assumption"));
+    r.add(integer(
+        "fw.capture_timeout_us", j.capture_timeout_us, "us", 1, 100000000,
+        "how long the firmware waits for a stereo capture: up to three sensor frame times (100 ms at the default "
+        "CLKRC; raise it with a slower fw.clkrc or sensor.xclk_hz: 3.2 s at fw.clkrc=63)",
+        "assumption"));
     r.add(integer("accel.coord_capacity", t.coord_capacity, "corners", 1, accel_regs::coord_entries,
                   "entries of each image's coordinate BR: the first corners found are kept, the rest dropped "
                   "(COORD_CAPACITY tells the firmware)",

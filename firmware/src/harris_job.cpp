@@ -84,9 +84,10 @@ void harris_job::i2c_cmd(unsigned bus, uint32_t cmd, const char* what) {
             hal_.wait_irq(i2c_irq[bus], i2c_timeout_us);
             hal_.write32(base + STATUS, STATUS_STICKY);
         }
-        const std::string why = (st & STATUS_NACK)      ? "not acknowledged"
-                                : (st & STATUS_DIR_ERR) ? "wrong direction"
-                                                        : "refused";
+        // A wrong direction comes with NACK too (i2c_master_regs.h): named first.
+        const std::string why = (st & STATUS_DIR_ERR) ? "wrong direction"
+                                : (st & STATUS_NACK)  ? "not acknowledged"
+                                                      : "refused";
         throw fw_error(std::string(i2c_name[bus]) + " " + what + ": " + why);
     }
 }
@@ -156,7 +157,10 @@ void harris_job::configure_sensor(unsigned cam) {
         i2c_write(cam, sccb_address, VOUTSIZE, qvga.vsize);
     }
     i2c_write(cam, sccb_address, CLKRC, cfg_.clkrc);
-    i2c_write(cam, sccb_address, COM3, 0x00);  // high byte first, no mirror or flip
+    // COM3_SWAP_BYTES clear: high byte first, as the CMOD takes them without CTRL_LSB_FIRST;
+    // no mirror, flip or colour bars.
+    constexpr uint8_t com3 = 0;  // none of COM3_SWAP_BYTES, COM3_MIRROR, COM3_VFLIP, COM3_COLOUR_BAR
+    i2c_write(cam, sccb_address, COM3, com3);
     if (i2c_read(cam, sccb_address, COM7) != com7)
         throw fw_error(std::string(side_name[cam]) + " sensor: COM7 did not take RGB555 " +
                        (cfg_.qvga ? "QVGA" : "VGA"));

@@ -20,7 +20,7 @@ constexpr uint32_t OVERRUN_COUNT = 0x10;  // RW: rows dropped; any write clears 
 constexpr uint32_t BR0_INFO = 0x14;       // RO: the row BR0 holds (see INFO_*)
 constexpr uint32_t BR1_INFO = 0x18;       // RO: the row BR1 holds
 constexpr uint32_t RELEASE = 0x1C;        // WO (reads 0): bit k frees BR k
-constexpr uint32_t ROW_BYTES = 0x20;      // RO: bytes in a stored row (1280 at VGA, 2 per pixel)
+constexpr uint32_t ROW_BYTES = 0x20;      // RO: bytes of the last stored row (2 a pixel); 1280 before any
 
 // CTRL
 constexpr uint32_t CTRL_ENABLE = 1u << 0;
@@ -32,7 +32,7 @@ constexpr uint32_t STATUS_BR1_FULL = 1u << 1;
 constexpr uint32_t STATUS_OVERRUN = 1u << 2;     // sticky: a row was dropped
 constexpr uint32_t STATUS_FRAME_END = 1u << 3;   // sticky: a captured frame ended (VSYNC)
 constexpr uint32_t STATUS_CAPTURING = 1u << 4;   // inside a captured frame
-constexpr uint32_t STATUS_OLDEST_BR1 = 1u << 5;  // with both full: BR1 holds the older row
+constexpr uint32_t STATUS_OLDEST_BR1 = 1u << 5;  // BR1 holds the oldest full row (also when it is the only one)
 constexpr uint32_t STATUS_STICKY = STATUS_OVERRUN | STATUS_FRAME_END;
 // irq = CTRL.IRQ_EN and (a BR full, OVERRUN or FRAME_END)
 

@@ -6,7 +6,10 @@
 // CTRL = START | phase | image. STATUS.BUSY stays set until the phase ends; then
 // STATUS.DONE is set and, with CTRL.IRQ_EN, the interrupt line rises until DONE is
 // cleared (write 1 to it). A bad setting does not start the phase: STATUS.ERROR is
-// set with ERROR_CODE saying why, and the model logs a warning.
+// set with ERROR_CODE saying why, and the model logs a warning. The line is high for
+// DONE or ERROR (with IRQ_EN), so a driver waiting for it checks ERROR first. Which
+// architecture the accelerator has (phases 0..2, or PHASE_ALL only) is the board's
+// build option, not a register: the firmware is configured with it.
 #pragma once
 
 #include <cstdint>

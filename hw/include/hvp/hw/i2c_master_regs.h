@@ -7,7 +7,10 @@
 // STATUS.NACK says the address or a data byte was not acknowledged (an absent
 // device); the controller never waits for a slave, so no command hangs. A command
 // takes ADDR and TXDATA as they are when CMD is written, and clears DONE only; NACK
-// and the errors stay until written 1.
+// and the errors stay until written 1. A refused command (CMD_ERR: busy, no START,
+// unknown; DIR_ERR: a WRITE while addressed for read or a READ for write) sends
+// nothing and sets DONE at once when the master is idle, so a driver waiting for DONE
+// never hangs on it; DIR_ERR comes with NACK set too, so check DIR_ERR before NACK.
 //
 // Bus time per command, in SCL periods (1/100 kHz or 1/400 kHz):
 //   START + address byte = 1 + 9, WRITE = 9, READ / READ_LAST = 9, STOP = 1

@@ -62,14 +62,15 @@ constexpr uint8_t COM4_PLL_4X = 0x40;
 constexpr uint8_t COM4_PLL_6X = 0x80;
 constexpr uint8_t COM4_PLL_8X = 0xC0;
 
-// CLKRC: [5:0] divider n - 1; [6] use the clock without the divider
+// CLKRC: the internal clock is the PLL's output / (2 x ([5:0] + 1)); [6] set: the PLL's
+// output undivided; [7] reserved (set at reset)
 constexpr uint8_t CLKRC_DIV_MASK = 0x3F;
 constexpr uint8_t CLKRC_NO_PRESCALE = 0x40;
 
 // Reset values of the registers above.
 constexpr uint8_t COM3_RESET = 0x10;
 constexpr uint8_t COM4_RESET = 0x41;        // PLL 4x
-constexpr uint8_t CLKRC_RESET = 0x80;       // divide by 2 (n = 0) after the fixed /2
+constexpr uint8_t CLKRC_RESET = 0x80;       // [5:0] = 0: the PLL's output / 2 (24 MHz x 4 / 2 = 48 MHz)
 constexpr uint8_t COM7_RESET_VALUE = 0x00;  // YUV: no RGB output until configured
 constexpr uint8_t HSTART_RESET = 0x23, HSIZE_RESET = 0xA0, VSTART_RESET = 0x07, VSIZE_RESET = 0xF0, HREF_RESET = 0x00;
 
