@@ -95,7 +95,6 @@ int sc_main(int argc, char** argv) {
     // sensor frame after an image shows the next picture (set once the board exists).
     std::function<uint64_t(unsigned)> images_taken;
     std::unique_ptr<hvp::system_report> system;  // report.json's `system` (made with the board)
-    uint64_t accel_bytes = 0;
     auto paced = [&](std::unique_ptr<hvp::frame_source> s, unsigned side) {
         return std::make_unique<hvp::per_capture_source>(
             std::move(s), [&captured, &images_taken, side] { return images_taken ? images_taken(side) : captured; });
@@ -161,7 +160,6 @@ int sc_main(int argc, char** argv) {
     board.accel.on_phase_done([&](const hvp::phase_stats& st) {
         report.phase_done(st, clock_now(), snapshot(board.memory.stats()));
         system->phase_done(clock_now(), st.pixels);
-        accel_bytes += st.bytes_read + st.bytes_written;
         if (timeline) timeline->phase_done(st);
         if (signals) signals->phase_done();
         if (recording) recording->phase_done(st);
@@ -172,10 +170,8 @@ int sc_main(int argc, char** argv) {
         if (signals) signals->stereo_busy(true);
         if (recording) recording->stereo_started();
     });
-    uint64_t stereo_bytes = 0;
     board.stereo.on_run_done([&](const hvp::stereo_stats& st) {
         report.stereo_done(st, clock_now());
-        stereo_bytes += st.bytes_read;
         if (timeline) timeline->stereo_done(st);
         if (signals) signals->stereo_busy(false);
         if (recording) recording->stereo_done(st);
@@ -279,11 +275,11 @@ int sc_main(int argc, char** argv) {
         hvp::system_report::ddr2_use u;
         u.capture_bytes = board.cmod.capture_bytes();
         u.blit_bytes = board.cmod.blit_bytes();
-        u.accel_bytes = accel_bytes;
+        u.accel_bytes = board.accel.bytes_moved();
         u.display_bytes = board.display.bytes_read();
         u.controller_bytes = board.cpu.ddr2_bytes();
         u.stereo = job.stereo.enabled;
-        u.stereo_bytes = stereo_bytes;
+        u.stereo_bytes = board.stereo.bytes_read();
         u.busy_clocks = double(board.memory.stats().busy_clocks);
         u.memory_clock_mhz = 1e-6 / board.memory_controller.memory_clock().to_seconds();
         u.run_ns = uint64_t(sc_time_stamp().to_seconds() * 1e9 + 0.5);

@@ -149,6 +149,7 @@ bool harris_accel::transfer(tlm::tlm_command cmd, uint64_t addr, uint8_t* data, 
         fail(accel_regs::ERR_MEMORY, why.str());
         return false;
     }
+    bytes_moved_ += len;
     done = std::max(at, to_clocks_ceil(sc_time_stamp() + delay - phase_t0_));
     return true;
 }

@@ -71,6 +71,8 @@ public:
     // Called when a phase starts (phase, image), before its first transfer.
     void on_phase_start(std::function<void(uint32_t, uint32_t)> fn) { phase_start_ = std::move(fn); }
     const phase_stats& last_stats() const { return last_; }
+    // Bytes its memory port moved so far (every answered transfer, a phase cut short too).
+    uint64_t bytes_moved() const { return bytes_moved_; }
     // Called with each row's clocks (row_scheduler.h's row_span, from the phase's start)
     // as the phase is scheduled, at its start. With --arch dedicated a row is a slot: the
     // raw row SOGP takes (4 .. height - 1), then height .. height + 4 as CM and NMS finish.
@@ -109,6 +111,7 @@ private:
     std::function<void(uint32_t, uint32_t)> phase_start_;
     std::function<void(const row_span&)> row_done_;
     phase_stats last_;
+    uint64_t bytes_moved_ = 0;
     // Simulated time at the phase's clock 0: a phase's transfers are timed from it, as the
     // MIG may hold a call back (time order) and simulated time then moves during the phase.
     sc_core::sc_time phase_t0_;

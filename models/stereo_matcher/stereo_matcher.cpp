@@ -165,6 +165,7 @@ bool stereo_matcher::read_row(const job& j, unsigned image, uint32_t row, uint64
         fail(stereo_regs::ERR_MEMORY, why.str());
         return false;
     }
+    bytes_read_ += l.raw_bytes;
     const double c = (sc_time_stamp() + delay - run_t0_) / clock_period();
     done = std::max<uint64_t>(at, uint64_t(c) + (double(uint64_t(c)) < c - 1e-9 ? 1 : 0));
     layout::unpack_raw(raw.data(), j.width, &img.pixels[std::size_t(row) * j.width]);

@@ -61,6 +61,8 @@ public:
     void on_run_start(std::function<void()> fn) { run_start_ = std::move(fn); }
     void on_run_done(std::function<void(const stereo_stats&)> fn) { run_done_ = std::move(fn); }
     const stereo_stats& last_stats() const { return last_; }
+    // Bytes it read from memory so far (every answered read, a run cut short too).
+    uint64_t bytes_read() const { return bytes_read_; }
 
 private:
     struct job {
@@ -86,6 +88,7 @@ private:
     sc_core::sc_time run_t0_;  // the run's clock 0: its transfers are timed from it
     std::function<void(const stereo_stats&)> run_done_;
     stereo_stats last_;
+    uint64_t bytes_read_ = 0;
     sc_core::sc_event start_ev_;
     job pending_{};
 

@@ -171,6 +171,26 @@ TEST(e2e, ddr2_use_adds_up_to_the_ddr2_s_bytes_whatever_the_display_scans) {
         // At least one whole 640x480 scan of 16-bit pixels.
         EXPECT_GE(u["display"]["bytes"].get<uint64_t>(), 640u * 480 * 2) << name;
     }
+    // A run the firmware stops with an error: its last phase or match was cut short, but the
+    // DDR2 served what the accelerator and the matcher asked for until then, and so does ddr2_use.
+    const std::pair<std::string, std::string> failing[] = {
+        {"phase_timeout", "--set fw.phase_timeout_us=1"},
+        {"phase_timeout_overlap", "--frames 2 --set fw.pipeline=overlap --set fw.phase_timeout_us=3000"},
+        {"stereo_timeout", "--set stereo.enable=true --set fw.stereo_timeout_us=1 --left " + data_dir +
+                               "aloeL.jpg --right " + data_dir + "aloeR.jpg"},
+    };
+    for (const auto& [name, args] : failing) {
+        const fs::path out = scratch("use_" + name);
+        ASSERT_EQ(run(HARRIS_VP, "--quiet --save-frames none --out " + out.string() + " " + args).status, 1) << name;
+        const nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+        const auto& u = j["system"]["ddr2_use"];
+        uint64_t sum = 0;
+        for (const auto& [k, v] : u.items())
+            if (v.is_object() && v.contains("bytes")) sum += v["bytes"].get<uint64_t>();
+        const auto& whole = j["ddr2"]["whole_run"];
+        EXPECT_EQ(double(sum), whole["bytes_read"].get<double>() + whole["bytes_written"].get<double>()) << name;
+        EXPECT_GT(u["accelerator"]["bytes"].get<uint64_t>(), 0u) << name;
+    }
 }
 
 // report.json names the run's warnings, which --quiet does not print: none in a default run,
