@@ -136,7 +136,7 @@ config::registry make() {
     r.add(boolean("accel.nms.drains_per_row", t.nms_drains_per_row, "the NMS pipeline empties at the end of each row",
                   "paper, Table II"));
     r.add(integer("accel.data_buffer_bits", t.data_buffer_bits, "bits", burst_bits, 4096,
-                  "output data buffer, written to DDR2 when full; a multiple of 256 (one DDR2 burst)", iv));
+                  "output data buffer, written to DDR2 when full; a multiple of 256 (one BL4 DDR2 burst)", iv));
     r.add(boolean("accel.per_buffer_writes", t.per_buffer_writes,
                   "accurate mode: each data buffer is its own DDR2 transaction (--accurate)", "assumption"));
     r.add(choice("ddr2.grade", default_ddr2_grade().speed, grades, "the SODIMM's speed grade (--ddr2)",
@@ -154,7 +154,8 @@ config::registry make() {
     r.add(boolean("mig.posted_writes", b.mig_posted_writes,
                   "a write returns once the write-data FIFO has its data (false: once it is on the memory bus)",
                   ug086));
-    r.add(integer("mig.wdf_depth", b.mig_wdf_depth, "words", 2, 4096, "write-data FIFO depth, 128-bit words", ug086));
+    r.add(integer("mig.wdf_depth", b.mig_wdf_depth, "words", 2, 4096,
+                  "write-data FIFO depth, 128-bit words (at least a burst: 2 at BL4, 4 at BL8)", ug086));
     r.add(integer("mig.cmd_latency_clocks", b.mig_cmd_latency, "memory clocks", 0, 1000,
                   "the MIG's pipeline from its user interface to the controller (the paper gives none)", ug086));
     r.add(integer("mig.read_latency_clocks", b.mig_read_latency, "memory clocks", 0, 1000,
@@ -321,6 +322,9 @@ std::string board_problem(const config::settings& s) {
                " is not a multiple of 256 (a data buffer holds whole 256-bit DDR2 bursts)";
     if (const uint64_t bl = s.integer("mig.burst_length"); bl != 4 && bl != 8)
         return "mig.burst_length=" + std::to_string(bl) + " is not 4 or 8 (DDR2 has BL4 and BL8)";
+    else if (const uint64_t words = s.integer("mig.wdf_depth"); words < bl / 2)
+        return "mig.wdf_depth=" + std::to_string(words) + " is less than a BL" + std::to_string(bl) + " burst's " +
+               std::to_string(bl / 2) + " words";
     return "";
 }
 

@@ -280,6 +280,7 @@ TEST(params, every_refusal_is_exit_2_and_one_line_before_anything_runs) {
          "accel.data_buffer_bits=300 is not a multiple of 256 (a data buffer holds whole 256-bit DDR2 bursts)"},
         {"--set accel.data_buffer_bits=128", "--set accel.data_buffer_bits=128 is outside 256..4096"},
         {"--set mig.burst_length=6", "mig.burst_length=6 is not 4 or 8 (DDR2 has BL4 and BL8)"},
+        {"--set mig.burst_length=8 --set mig.wdf_depth=3", "mig.wdf_depth=3 is less than a BL8 burst's 4 words"},
         {"--config " + unknown.string(),
          "--config " + unknown.string() + ": board.clock_hz is not a parameter (did you mean board.clock_mhz?)"},
         {"--config " + twice.string(), "--config " + twice.string() + ": board.clock_mhz is given twice"},

@@ -102,10 +102,10 @@ class SweepTest(unittest.TestCase):
                 for kind in ("block_rams", "ramb36", "ramb18", "dsp48e"):
                     self.assertEqual(int(r[f"{kind}_used"]), report["resources"][kind]["used"])
                     self.assertEqual(int(r[f"{kind}_available"]), report["resources"][kind]["available"])
-                self.assertEqual(r["fits"], str(report["resources"]["fits"]))
+                self.assertEqual(r["fits"], json.dumps(report["resources"]["fits"]))  # true / false, as JSON
         # The grid's points differ where they should: dedicated does not fit, shared does.
         fits = {r["accel.arch"]: r["fits"] for r in rows(self.first_csv)}
-        self.assertEqual(fits, {"shared": "True", "dedicated": "False"})
+        self.assertEqual(fits, {"shared": "true", "dedicated": "false"})
 
     def test_the_plot_is_a_png_and_a_sweep_without_plot_leaves_none_behind(self):
         head = self.first_plot[:24]
@@ -166,8 +166,8 @@ class SystemAndStereoColumnsTest(unittest.TestCase):
             self.assertEqual(len(table), 4)
             fps = {}
             for r in table:
-                # results.csv has the values as config records them (a flag as True / False).
-                settings = {"fw.pipeline": r["fw.pipeline"], "stereo.enable": r["stereo.enable"].lower()}
+                # results.csv has the values as config records them (a flag as true / false).
+                settings = {"fw.pipeline": r["fw.pipeline"], "stereo.enable": r["stereo.enable"]}
                 with self.subTest(**settings):
                     folder = os.path.join(scratch, "single", r["point"])
                     cmd = [HARRIS_VP, "--quiet", "--save-frames", "none", "--frames", "2", "--out", folder]

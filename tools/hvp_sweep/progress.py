@@ -3,6 +3,8 @@
 import sys
 import time
 
+from .table import cell
+
 
 class Progress:
     def __init__(self, total, reused, stream=sys.stderr):
@@ -22,7 +24,7 @@ class Progress:
             self._draw()
         else:
             what = row["status"] + (f": {row['error']}" if row["status"] != "ok" else "")
-            settings = " ".join(f"{n}={v}" for n, v in point.values.items())
+            settings = " ".join(f"{n}={cell(v)}" for n, v in point.values.items())
             print(f"hvp-sweep: {self.done}/{self.total} {point.id} {point.pair[0]} {settings}: {what}",
                   file=self.stream, flush=True)
 

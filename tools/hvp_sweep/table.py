@@ -139,6 +139,13 @@ def earlier_rows(path):
         return {}
 
 
+def cell(v):
+    # A flag as config and harris-vp spell it (true / false), not Python's True / False.
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    return "" if v is None else v
+
+
 def write(path, rows, grid_names):
     cols = head_columns(grid_names) + metric_columns()
     extra = [c for r in rows for c in r if c not in cols and c not in TAIL]
@@ -148,5 +155,5 @@ def write(path, rows, grid_names):
         w = csv.DictWriter(f, fieldnames=cols, extrasaction="ignore")
         w.writeheader()
         for r in rows:
-            w.writerow({c: ("" if r.get(c) is None else r.get(c)) for c in cols})
+            w.writerow({c: cell(r.get(c)) for c in cols})
     os.replace(tmp, path)
