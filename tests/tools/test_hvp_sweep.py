@@ -231,6 +231,14 @@ class BadSweepTest(unittest.TestCase):
         err = self.refused(path)
         self.assertIn("unknown key frame", err)
 
+    def test_a_plot_of_points_that_all_failed_is_no_plot_and_says_so(self):
+        # A phase timeout of 1 us stops every point; the sweep itself runs (exit 0), with no plot.
+        p = sweep("--grid", "board.clock_mhz=50,100", "--grid", "fw.phase_timeout_us=1", "--out", self.out,
+                  "--plot", "stereo_fps", "--x", "board.clock_mhz")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("hvp-sweep: plot: no point ran ok: nothing to plot, no plot written", p.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.out, "plot.png")))
+
     def test_a_binary_sweep_file_is_one_line(self):
         path = os.path.join(self.scratch, "sweep.db")
         with open(path, "wb") as f:

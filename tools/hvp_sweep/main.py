@@ -150,13 +150,16 @@ def run(argv):
         print(f"hvp-sweep: warning: the rows come from harris-vp builds {', '.join(sorted(revisions))} "
               "(--rerun runs every point with this one)", file=sys.stderr)
     png = os.path.join(s.out, "plot.png")
-    if not s.plot_y and os.path.exists(png):
+    if os.path.exists(png):
         os.remove(png)  # an earlier sweep's: it would no longer show results.csv
     if s.plot_y:
         from .plot import plot
         grid_values = {n: list(dict.fromkeys(p.values[n] for p in points)) for n in s.grid}
-        plot(csv_path, png, s.plot_y, s.plot_x, grid_values, len({p.pair for p in points}) > 1)
-        print(f"hvp-sweep: plot: {png}")
+        notes = plot(csv_path, png, s.plot_y, s.plot_x, grid_values, len({p.pair for p in points}) > 1)
+        for n in notes:
+            print(f"hvp-sweep: plot: {n}", file=sys.stderr)
+        if os.path.exists(png):
+            print(f"hvp-sweep: plot: {png}")
     return 0
 
 

@@ -15,7 +15,9 @@ def _numeric(values):
 
 
 def plot(csv_path, png_path, ys, x, grid, several_inputs):
-    """grid: {name: [value as report.json records it, ...]}, in the sweep's order."""
+    """grid: {name: [value as report.json records it, ...]}, in the sweep's order. Returns what
+    the plot could not show, one line each (no point ran ok: no plot is written; a column with
+    no value in any ok row: an empty panel)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -26,6 +28,9 @@ def plot(csv_path, png_path, ys, x, grid, several_inputs):
     if missing:
         raise SweepError(f"--plot {missing[0]}: results.csv has no such column")
     ok = df[df["status"] == "ok"]
+    if ok.empty:
+        return ["no point ran ok: nothing to plot, no plot written"]
+    notes = [f"{y}: no value in any point that ran ok (an empty panel)" for y in ys if ok[y].isna().all()]
     others = [n for n in grid if n != x] + (["input"] if several_inputs else [])
     xs = grid[x]  # the values report.json records, in the grid's order
     numeric = _numeric(xs) and not any(isinstance(v, bool) for v in xs)
@@ -45,7 +50,7 @@ def plot(csv_path, png_path, ys, x, grid, several_inputs):
         g = g.assign(_x=[float(v) if numeric else position[str(v)] for v in g[x]]).sort_values("_x")
         marker = next(markers)
         for ax, y in zip(axes[:, 0], ys):
-            values = g[y].map(lambda v: {True: 1, False: 0, "True": 1, "False": 0}.get(v, v))
+            values = g[y].map(lambda v: {True: 1, False: 0, "true": 1, "false": 0}.get(v, v))
             ax.plot(g["_x"], pd.to_numeric(values, errors="coerce"), marker=marker, label=label)
     for ax, y in zip(axes[:, 0], ys):
         limit = y[: -len("_used")] + "_available" if y.endswith("_used") else None
@@ -66,4 +71,5 @@ def plot(csv_path, png_path, ys, x, grid, several_inputs):
     fig.tight_layout()
     fig.savefig(png_path, dpi=80, bbox_inches="tight")
     plt.close(fig)
+    return notes
 
