@@ -30,14 +30,15 @@ struct board_config {
     const ddr2_grade* memory_grade = nullptr;  // nullptr: DDR2-400, the slower grade seen on this module
     unsigned mig_clock_ratio = 1;              // memory clocks per system clock (1: 128 bits a clock, the paper's)
     uint64_t mig_sync_quantum_clocks = 100;    // MIG time order across initiators (mig_config::sync_quantum)
-    // The MIG's and the DDR2's own knobs (mig_config, ddr2_policy; docs/memory.md), at their defaults.
-    unsigned mig_burst_length = 4;       // BL4 (8: BL8)
-    bool mig_posted_writes = true;       // a write returns once the write-data FIFO has its data
-    unsigned mig_wdf_depth = 64;         // write-data FIFO, 128-bit words
-    unsigned mig_cmd_latency = 0;        // memory clocks from the user interface to the controller
-    unsigned mig_read_latency = 0;       // memory clocks from the bus to the read data's valid
-    bool ddr2_refresh = true;            // the tREFI refresh counter runs
-    uint64_t sensor_xclk_hz = 24000000;  // the OV7720's typical XCLK
+    // The MIG's and the DDR2's own knobs (docs/memory.md), defaulting to mig_config's and
+    // ddr2_policy's own values, which say what each is.
+    unsigned mig_burst_length = mig_config{}.burst_length;
+    bool mig_posted_writes = mig_config{}.posted_writes;
+    unsigned mig_wdf_depth = mig_config{}.wdf_depth;
+    unsigned mig_cmd_latency = mig_config{}.cmd_latency;
+    unsigned mig_read_latency = mig_config{}.read_latency;
+    bool ddr2_refresh = ddr2_policy{}.refresh;
+    uint64_t sensor_xclk_hz = 24000000;                                            // the OV7720's typical XCLK
     sc_core::sc_time right_sensor_offset = sc_core::sc_time(1.5, sc_core::SC_MS);  // the sensors run free
     // The DVI driver scans DDR2 only for a presented frame (true: every 60 Hz refresh,
     // which then competes with the accelerator for the DDR2 port from the 2nd frame on).

@@ -231,10 +231,12 @@ int sc_main(int argc, char** argv) {
     } catch (const std::exception& e) {
         failure = e.what();
     }
-    // The refreshes of the run's idle end, after the last transfer, into the totals and the recording.
+    // The refreshes of the run's idle end, after the last transfer, into the totals and the
+    // recording: those due by the last memory clock at or before the run's end.
     {
-        const uint64_t end = board.memory.clock_at_or_after(sc_time_stamp());
-        board.memory.engine().settle(board.memory.time_of(end) > sc_time_stamp() && end ? end - 1 : end);
+        const uint64_t after = board.memory.clock_at_or_after(sc_time_stamp());
+        const bool on_edge = board.memory.time_of(after) == sc_time_stamp();
+        board.memory.engine().settle(on_edge || after == 0 ? after : after - 1);
     }
     if (tf) sc_close_vcd_trace_file(tf);
     if (timeline) try {
