@@ -64,6 +64,13 @@ nlohmann::json checked(const param_def& d, const nlohmann::json& v, const std::s
         if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<int64_t>() >= 0))
             throw param_error(at + " is not a whole number in " + range_text(d));
         const uint64_t n = v.get<uint64_t>();
+        if (d.step > 1 && (double(n) < d.lo || double(n) > d.hi || (n - uint64_t(d.lo)) % d.step)) {
+            // "256,512..4096" says the step; "(a multiple of 256)" says it in words.
+            const bool listed = range_text(d).find(',') == std::string::npos;
+            const bool multiples = uint64_t(d.lo) % d.step == 0;
+            throw param_error(at + " is not one of " + range_text(d) +
+                              (listed || !multiples ? "" : " (a multiple of " + std::to_string(d.step) + ")"));
+        }
         if (double(n) < d.lo || double(n) > d.hi) throw param_error(at + " is outside " + range_text(d));
         return n;
     }
@@ -114,6 +121,16 @@ std::string range_text(const param_def& d) {
     switch (d.type) {
     case param_type::boolean: return "true|false";
     case param_type::integer:
+        if (d.step > 1) {
+            const uint64_t lo = uint64_t(d.lo), hi = uint64_t(d.hi), n = (hi - lo) / d.step + 1;
+            if (n <= 4) {
+                std::string s;
+                for (uint64_t v = lo; v <= hi; v += d.step) s += (s.empty() ? "" : "|") + std::to_string(v);
+                return s;
+            }
+            return std::to_string(lo) + "," + std::to_string(lo + d.step) + ".." + std::to_string(hi);
+        }
+        return number_text(d.lo) + ".." + number_text(d.hi);
     case param_type::real: return number_text(d.lo) + ".." + number_text(d.hi);
     case param_type::choice: {
         std::string s;
@@ -126,6 +143,8 @@ std::string range_text(const param_def& d) {
 
 void registry::add(param_def d) {
     if (find(d.name)) throw std::logic_error("parameter " + d.name + " defined twice");
+    if (d.type == param_type::integer && (d.step == 0 || (uint64_t(d.hi) - uint64_t(d.lo)) % d.step))
+        throw std::logic_error("parameter " + d.name + ": its range does not end on a step");
     try {
         checked(d, d.default_value, value_text(d.default_value));
     } catch (const param_error& e) {

@@ -26,6 +26,7 @@ struct param_def {
     nlohmann::json default_value;      // bool, unsigned integer, double or string, as the type says
     std::string unit;                  // "MHz", "clocks", "" (none)
     double lo = 0, hi = 0;             // integer and real: the closed range
+    uint64_t step = 1;                 // integer: the values are lo, lo + step, ... (hi one of them)
     std::vector<std::string> choices;  // choice: the values, as spelled (matched in any case)
     std::string description, source;
 };
@@ -53,7 +54,9 @@ private:
 
 // A value as people write it: 100, 1.5, true, DDR2-400.
 std::string value_text(const nlohmann::json& v);
-// How a definition's range or choices read in messages and listings: "10..500", "shared|dedicated".
+// How a definition's range or choices read in messages and listings, one word: "10..500",
+// "shared|dedicated", and for a stepped integer its values ("4|8") or its first two and
+// last ("256,512..4096", as in Haskell's [256,512..4096]).
 std::string range_text(const param_def& d);
 
 class settings {

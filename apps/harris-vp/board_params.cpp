@@ -37,6 +37,12 @@ param_def integer(std::string name, uint64_t def, std::string unit, uint64_t lo,
     return d;
 }
 
+// An integer whose values are lo, lo + step, ..., hi.
+param_def stepped(param_def d, uint64_t step) {
+    d.step = step;
+    return d;
+}
+
 param_def real(std::string name, double def, std::string unit, double lo, double hi, std::string what,
                std::string source) {
     param_def d = integer(std::move(name), 0, std::move(unit), 0, 0, std::move(what), std::move(source));
@@ -71,7 +77,7 @@ void add_stereo_params(config::registry& r) {
                  "row search with uniqueness and left-right checks, or Barnard-Thompson relaxation", doc));
     r.add(choice("stereo.cost", stereo::to_string(p.cost), {"sad", "census"}, "window cost over the RGB555 channels",
                  doc));
-    r.add(integer("stereo.window", uint64_t(p.window), "px", 3, 15, "side of the cost window (odd)", doc));
+    r.add(stepped(integer("stereo.window", uint64_t(p.window), "px", 3, 15, "side of the cost window (odd)", doc), 2));
     r.add(integer("stereo.min_disparity", uint64_t(p.min_disparity), "px", 0, 255, "smallest disparity", doc));
     r.add(integer("stereo.max_disparity", uint64_t(p.max_disparity), "px", 0, 255, "largest disparity", doc));
     r.add(integer("stereo.row_tolerance", uint64_t(p.row_tolerance), "rows", 0, 7,
@@ -135,8 +141,9 @@ config::registry make() {
                   "paper, Table II"));
     r.add(boolean("accel.nms.drains_per_row", t.nms_drains_per_row, "the NMS pipeline empties at the end of each row",
                   "paper, Table II"));
-    r.add(integer("accel.data_buffer_bits", t.data_buffer_bits, "bits", burst_bits, 4096,
-                  "output data buffer, written to DDR2 when full; a multiple of 256 (one BL4 DDR2 burst)", iv));
+    r.add(stepped(integer("accel.data_buffer_bits", t.data_buffer_bits, "bits", burst_bits, 4096,
+                          "output data buffer, written to DDR2 when full: whole 256-bit BL4 DDR2 bursts", iv),
+                  burst_bits));
     r.add(boolean("accel.per_buffer_writes", t.per_buffer_writes,
                   "accurate mode: each data buffer is its own DDR2 transaction (--accurate)", "assumption"));
     r.add(choice("ddr2.grade", default_ddr2_grade().speed, grades, "the SODIMM's speed grade (--ddr2)",
@@ -150,7 +157,8 @@ config::registry make() {
                   "is this close, so that other initiators' earlier accesses are served first (0: call order)",
                   "model choice (docs/memory.md)"));
     const char* ug086 = "Xilinx MIG user guide (UG086); docs/memory.md";
-    r.add(integer("mig.burst_length", b.mig_burst_length, "", 4, 8, "DDR2 burst length: 4 (BL4) or 8 (BL8)", ug086));
+    r.add(
+        stepped(integer("mig.burst_length", b.mig_burst_length, "", 4, 8, "DDR2 burst length: BL4 or BL8", ug086), 4));
     r.add(boolean("mig.posted_writes", b.mig_posted_writes,
                   "a write returns once the write-data FIFO has its data (false: once it is on the memory bus)",
                   ug086));
@@ -195,10 +203,12 @@ config::registry make() {
                   "paper, section IV-C (1024)"));
     r.add(integer("accel.sogp.feeding_brs", t.sogp_feeding_brs, "BRs", 5, 48,
                   "SOGP's feeding BRs, 1 a row: the 5-row window and spare rows read ahead (5: none)", iv));
-    r.add(integer("accel.cm.feeding_brs", t.cm_feeding_brs, "BRs", 15, 48,
-                  "CM's feeding BRs, 3 a row (a multiple of 3): the 5-row window and spare rows (15: none)", iv));
-    r.add(integer("accel.nms.feeding_brs", t.nms_feeding_brs, "BRs", 14, 48,
-                  "NMS's feeding BRs, 2 a row (a multiple of 2): the 7-row window and spare rows (14: none)", iv));
+    r.add(stepped(integer("accel.cm.feeding_brs", t.cm_feeding_brs, "BRs", 15, 48,
+                          "CM's feeding BRs, 3 a row: the 5-row window and spare rows (15: none)", iv),
+                  3));
+    r.add(stepped(integer("accel.nms.feeding_brs", t.nms_feeding_brs, "BRs", 14, 48,
+                          "NMS's feeding BRs, 2 a row: the 7-row window and spare rows (14: none)", iv),
+                  2));
     r.add(choice("sensor.resolution", j.qvga ? "qvga" : "vga", {"vga", "qvga"},
                  "the sensors' output, set by the firmware over SCCB: vga 640x480, qvga 320x240 (COM7[6], the array "
                  "2x2-averaged); the whole board runs at it",
@@ -219,17 +229,15 @@ config::registry make() {
 std::string combination_problem(const config::settings& s) {
     const bool dedicated = s.choice("accel.arch") == "dedicated";
     const accel_timing defaults;
+    // Whole rows of BRs (1, 3 and 2 a row) are the parameters' steps, refused by the registry.
     struct brs {
         const char* name;
-        unsigned per_row, paper;
-    } const sets[] = {{"accel.sogp.feeding_brs", 1, defaults.sogp_feeding_brs},
-                      {"accel.cm.feeding_brs", 3, defaults.cm_feeding_brs},
-                      {"accel.nms.feeding_brs", 2, defaults.nms_feeding_brs}};
+        unsigned paper;
+    } const sets[] = {{"accel.sogp.feeding_brs", defaults.sogp_feeding_brs},
+                      {"accel.cm.feeding_brs", defaults.cm_feeding_brs},
+                      {"accel.nms.feeding_brs", defaults.nms_feeding_brs}};
     for (const brs& b : sets) {
         const uint64_t n = s.integer(b.name);
-        if (n % b.per_row)
-            return std::string(b.name) + " = " + std::to_string(n) + " is not whole rows of " +
-                   std::to_string(b.per_row) + " BRs";
         // The dedicated model passes rows module to module in lock step, one spare slot each.
         if (dedicated && n < b.paper)
             return std::string(b.name) + " = " + std::to_string(n) +
@@ -316,13 +324,10 @@ stereo::rig stereo_rig(const config::settings& s) {
 }
 
 std::string board_problem(const config::settings& s) {
-    const uint64_t bits = s.integer("accel.data_buffer_bits");
-    if (!valid_data_buffer_bits(unsigned(bits)))
-        return "accel.data_buffer_bits=" + std::to_string(bits) +
-               " is not a multiple of 256 (a data buffer holds whole 256-bit DDR2 bursts)";
-    if (const uint64_t bl = s.integer("mig.burst_length"); bl != 4 && bl != 8)
-        return "mig.burst_length=" + std::to_string(bl) + " is not 4 or 8 (DDR2 has BL4 and BL8)";
-    else if (const uint64_t words = s.integer("mig.wdf_depth"); words < bl / 2)
+    // accel.data_buffer_bits (whole bursts) and mig.burst_length (4 or 8) are stepped
+    // parameters: the registry refuses other values.
+    const uint64_t bl = s.integer("mig.burst_length");
+    if (const uint64_t words = s.integer("mig.wdf_depth"); words < bl / 2)
         return "mig.wdf_depth=" + std::to_string(words) + " is less than a BL" + std::to_string(bl) + " burst's " +
                std::to_string(bl / 2) + " words";
     return "";

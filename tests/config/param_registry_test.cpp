@@ -167,6 +167,69 @@ TEST(param_registry, a_definition_is_checked_when_added) {
     EXPECT_THROW(r.add(outside), std::logic_error);
 }
 
+// A stepped integer takes lo, lo + step, ..., hi only, from text and JSON alike, and its
+// range says so in one word (hvp-sweep splits the listing at spaces).
+TEST(param_registry, a_stepped_integer_takes_its_steps_only) {
+    registry r;
+    param_def buffer = def("accel.buffer_bits", param_type::integer, 512, 256, 4096);
+    buffer.step = 256;
+    r.add(buffer);
+    param_def burst = def("mig.burst", param_type::integer, 4, 4, 8);
+    burst.step = 4;
+    r.add(burst);
+    param_def odd = def("stereo.side", param_type::integer, 5, 3, 15);
+    odd.step = 2;
+    r.add(odd);
+    EXPECT_EQ(range_text(*r.find("accel.buffer_bits")), "256,512..4096");
+    EXPECT_EQ(range_text(*r.find("mig.burst")), "4|8");
+    EXPECT_EQ(range_text(*r.find("stereo.side")), "3,5..15");
+    settings s(r);
+    for (const char* v : {"256", "768", "4096"}) {
+        s.set_text("accel.buffer_bits", v, origin::command_line);
+        EXPECT_EQ(s.integer("accel.buffer_bits"), std::stoull(v));
+    }
+    s.set_text("mig.burst", "8", origin::command_line);
+    s.set_json("stereo.side", 15, origin::file);
+    EXPECT_EQ(s.integer("mig.burst"), 8u);
+    EXPECT_EQ(s.integer("stereo.side"), 15u);
+    auto refusal = [&](const char* name, const char* text) {
+        try {
+            s.set_text(name, text, origin::command_line);
+        } catch (const param_error& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    EXPECT_EQ(refusal("accel.buffer_bits", "300"),
+              "accel.buffer_bits=300 is not one of 256,512..4096 (a multiple of 256)");
+    EXPECT_EQ(refusal("accel.buffer_bits", "0"), "accel.buffer_bits=0 is not one of 256,512..4096 (a multiple of 256)");
+    EXPECT_EQ(refusal("accel.buffer_bits", "4352"),
+              "accel.buffer_bits=4352 is not one of 256,512..4096 (a multiple of 256)");
+    EXPECT_EQ(refusal("mig.burst", "6"), "mig.burst=6 is not one of 4|8");
+    EXPECT_EQ(refusal("mig.burst", "12"), "mig.burst=12 is not one of 4|8");
+    EXPECT_EQ(refusal("stereo.side", "4"), "stereo.side=4 is not one of 3,5..15");
+    EXPECT_THROW(s.set_json("stereo.side", 1, origin::file), param_error);
+    EXPECT_EQ(s.integer("accel.buffer_bits"), 4096u);  // a refused value changes nothing
+    EXPECT_EQ(s.integer("stereo.side"), 15u);
+    const std::string l = r.listing();
+    EXPECT_NE(l.find("256,512..4096 "), std::string::npos);
+    EXPECT_NE(l.find("4|8 "), std::string::npos);
+}
+
+TEST(param_registry, a_stepped_range_must_end_on_a_step_and_hold_its_default) {
+    registry r;
+    param_def ragged = def("accel.buffer_bits", param_type::integer, 256, 256, 4000);
+    ragged.step = 256;
+    EXPECT_THROW(r.add(ragged), std::logic_error);
+    param_def off_step = def("accel.buffer_bits", param_type::integer, 300, 256, 4096);
+    off_step.step = 256;
+    EXPECT_THROW(r.add(off_step), std::logic_error);
+    param_def no_step = def("accel.buffer_bits", param_type::integer, 256, 256, 4096);
+    no_step.step = 0;
+    EXPECT_THROW(r.add(no_step), std::logic_error);
+    EXPECT_TRUE(r.all().empty());
+}
+
 TEST(param_registry, listing_has_a_line_a_parameter) {
     const std::string l = sample().listing();
     EXPECT_NE(l.find("board.clock_mhz"), std::string::npos);

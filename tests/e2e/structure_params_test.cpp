@@ -106,11 +106,13 @@ TEST(structure_params, feeding_br_counts_that_are_not_whole_rows_or_too_few_are_
         const char* args;
         const char* message;
     } cases[] = {
-        {"--set accel.cm.feeding_brs=16", "harris-vp: accel.cm.feeding_brs = 16 is not whole rows of 3 BRs\n"},
-        {"--set accel.nms.feeding_brs=15", "harris-vp: accel.nms.feeding_brs = 15 is not whole rows of 2 BRs\n"},
+        {"--set accel.cm.feeding_brs=16",
+         "harris-vp: --set accel.cm.feeding_brs=16 is not one of 15,18..48 (a multiple of 3)\n"},
+        {"--set accel.nms.feeding_brs=15",
+         "harris-vp: --set accel.nms.feeding_brs=15 is not one of 14,16..48 (a multiple of 2)\n"},
         {"--arch dedicated --set accel.sogp.feeding_brs=5",
          "harris-vp: accel.sogp.feeding_brs = 5 leaves the dedicated architecture no spare row (6 at least)\n"},
-        {"--set accel.cm.feeding_brs=12", "outside 15..48"},
+        {"--set accel.cm.feeding_brs=12", "is not one of 15,18..48"},
         {"--set accel.coord_capacity=0", "outside 1..1024"},
         {"--set accel.coord_capacity=1025", "outside 1..1024"},
     };
