@@ -8,7 +8,11 @@
 # stereo frames, in R rounds that each run every case once (interleaved). The steady state per frame is
 # (wall(L) - wall(S)) / (L - S) of one pair of runs, so that loading, bring-up and the
 # first capture are counted apart; start-up is wall(S) - S x steady. Each figure is the
-# median of the R runs (the fastest beside it). Defaults: R 5, S 2, L 102 (with L 22 a
+# median of the R runs (the fastest beside it); the CPU time (user + system, all threads,
+# the PNG writer's and the picture readers' included) beside the wall time. The two modes'
+# ratio is the median of the rounds' own ratios, with its quartiles and a 95 % interval of
+# the median (from 6 rounds on), which decides the goal (overlap within 10 %) only when the
+# interval lies on one side of 1.10. Defaults: R 5, S 2, L 102 (with L 22 a
 # round is the difference of a 0.07 s and a 0.2 s run, and the machine's drift moved the
 # two modes' ratio from 0.95 to 1.3 a minute apart).
 #
@@ -68,12 +72,17 @@ else
   echo "inputs: the built-in scene (install opencv-doc for the picture cases)"
 fi
 
-wall() {  # seconds of one whole harris-vp process
-  local s e
-  s=$(date +%s.%N)
-  "$vp" --quiet --force --out "$out/run" "$@" >/dev/null
-  e=$(date +%s.%N)
-  python3 -c "print($e - $s)"
+run() {  # "wall cpu": seconds of one whole harris-vp process, wall and CPU (user + system, all threads)
+  python3 - "$vp" --quiet --force --out "$out/run" "$@" <<'TIME'
+import os, subprocess, sys, time
+t = time.perf_counter()
+p = subprocess.Popen(sys.argv[1:], stdout=subprocess.DEVNULL)
+_, status, ru = os.wait4(p.pid, 0)
+wall = time.perf_counter() - t
+if os.waitstatus_to_exitcode(status) != 0:
+    sys.exit(f"bench_vp: harris-vp {' '.join(sys.argv[2:])} failed")
+print(wall, ru.ru_utime + ru.ru_stime)
+TIME
 }
 
 results=$out/results.txt
@@ -84,9 +93,9 @@ for ((r = 0; r < runs; ++r)); do
   for name in "${names[@]}"; do
     for mode in sequential overlap; do
       # shellcheck disable=SC2086  # the inputs are words
-      ts=$(wall --frames "$short" --set fw.pipeline=$mode ${inputs[$name]} "$@")
+      ts=$(run --frames "$short" --set fw.pipeline=$mode ${inputs[$name]} "$@")
       # shellcheck disable=SC2086
-      tl=$(wall --frames "$long" --set fw.pipeline=$mode ${inputs[$name]} "$@")
+      tl=$(run --frames "$long" --set fw.pipeline=$mode ${inputs[$name]} "$@")
       echo "$mode $name $ts $tl" >>"$results"
       if [ "$r" = 0 ]; then
         sim=$(python3 -c "import json; s = json.load(open('$out/run/report.json'))['system']; print(f\"{s['fps']:.2f} fps simulated, {s['frames_dropped']} dropped\")")
@@ -96,39 +105,7 @@ for ((r = 0; r < runs; ++r)); do
   done
 done
 
-python3 - "$results" "$short" "$long" "$runs" <<'PY'
-import statistics, sys
-path, short, long_, runs = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
-cases, sims = {}, {}
-for line in open(path):
-    f = line.split()
-    if f[2] == "sim":
-        sims[(f[0], f[1])] = " ".join(f[3:])
-        continue
-    cases.setdefault((f[0], f[1]), []).append((float(f[2]), float(f[3])))
-print(f"harris-vp wall time, {runs} runs of {short} and {long_} stereo frames each (median, fastest)")
-print(f"{'mode':<11} {'input':<9} {'steady ms/frame':>16} {'start-up ms':>12}   simulated")
-steadies = {}
-for (mode, name), rs in sorted(cases.items(), key=lambda c: (c[0][0] != "sequential", c[0])):
-    steady = [(tl - ts) / (long_ - short) for ts, tl in rs]
-    steadies[(mode, name)] = steady
-    start = [ts - short * st for (ts, _), st in zip(rs, steady)]
-    print(f"{mode:<11} {name:<9} {1000 * statistics.median(steady):8.2f} ({1000 * min(steady):5.2f})"
-          f" {1000 * statistics.median(start):6.0f} ({1000 * min(start):4.0f})   {sims.get((mode, name), '')}")
-for (mode, name), steady in steadies.items():
-    seq = steadies.get(("sequential", name))
-    if mode == "overlap" and seq:
-        ratios = sorted(o / s for o, s in zip(steady, seq))
-        ratio = statistics.median(ratios)
-        # The spread says how far one run's ratio can be trusted on this host: each round's
-        # steady state is the difference of two runs, and both carry the host's noise.
-        spread = ""
-        if len(ratios) >= 4:
-            q = statistics.quantiles(ratios, n=4)
-            spread = f"; quartiles {q[0]:.3f} to {q[2]:.3f}"
-        print(f"overlap / sequential, {name}: {ratio:.3f} (median of the rounds' ratios{spread})")
-print("board: 18.57 ms of processing a stereo frame (paper); goal: steady <= 9.3 ms sequential, overlap within 10 %")
-PY
+python3 "$here/bench/bench_vp_summary.py" "$results" "$short" "$long" "$runs"
 
 if [ "$perf" = 1 ]; then
   if command -v perf >/dev/null 2>&1 && perf stat -e task-clock true >/dev/null 2>&1; then

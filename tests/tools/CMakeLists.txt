@@ -10,3 +10,10 @@ set(sweep_env "HARRIS_VP=$<TARGET_FILE:harris-vp>" "HVP_SWEEP=${PROJECT_SOURCE_D
 set_tests_properties(hvp_sweep_tests PROPERTIES LABELS tools
   ENVIRONMENT "${sweep_env}"
   TIMEOUT 900)
+# bench/bench_vp.sh (the speed goal's measure): its summary's interval and verdict, and a
+# short run of the script against this build.
+add_test(NAME bench_vp_tests
+  COMMAND ${HVP_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_vp.py -v)
+set_tests_properties(bench_vp_tests PROPERTIES LABELS tools
+  ENVIRONMENT "HVP_SOURCE_DIR=${PROJECT_SOURCE_DIR};BUILD_DIR=${PROJECT_BINARY_DIR};${sanitizer_env}"
+  TIMEOUT 900)

@@ -1,0 +1,79 @@
+#!/usr/bin/env python3
+"""bench/bench_vp.sh and its summary: the interval that decides the speed goal, and a short
+run of the script itself (its output, its refusals, nothing left behind)."""
+import os
+import random
+import subprocess
+import sys
+import tempfile
+import unittest
+
+BENCH = os.path.join(os.environ["HVP_SOURCE_DIR"], "bench")
+sys.path.insert(0, BENCH)
+import bench_vp_summary as summary  # noqa: E402
+
+
+class MedianInterval(unittest.TestCase):
+    def test_order_statistics_of_the_binomial_tables(self):
+        # Tables of the median's interval at 95 %: ranks 2 and 8 of 9, 10 and 22 of 31 (1-based).
+        self.assertEqual(summary.median_interval(list(range(9))), (1, 7))
+        self.assertEqual(summary.median_interval(list(range(31))), (9, 21))
+        self.assertEqual(summary.median_interval(list(range(6))), (0, 5))  # 1 - 2/64 = 0.969
+
+    def test_too_few_rounds_give_no_interval(self):
+        self.assertIsNone(summary.median_interval([1.0, 1.1, 1.2, 1.3, 1.4]))  # 1 - 2/32 < 0.95
+
+    def test_the_input_order_does_not_matter(self):
+        xs = [1.0 + i / 100 for i in range(31)]
+        shuffled = xs[:]
+        random.Random(7).shuffle(shuffled)
+        self.assertEqual(summary.median_interval(shuffled), (xs[9], xs[21]))
+
+
+class Verdict(unittest.TestCase):
+    def test_decided_only_where_the_interval_lies_on_one_side(self):
+        self.assertEqual(summary.verdict((1.02, 1.08)), "within 10 %")
+        self.assertEqual(summary.verdict((1.02, 1.10)), "within 10 %")
+        self.assertEqual(summary.verdict((1.11, 1.20)), "more than 10 % slower")
+        self.assertTrue(summary.verdict((1.05, 1.15)).startswith("undecided"))
+        self.assertTrue(summary.verdict(None).startswith("undecided"))
+
+
+class Script(unittest.TestCase):
+    def run_bench(self, *args):
+        with tempfile.TemporaryDirectory() as tmp:
+            env = dict(os.environ, TMPDIR=tmp)
+            p = subprocess.run(["bash", os.path.join(BENCH, "bench_vp.sh"), *args], env=env,
+                               capture_output=True, text=True, timeout=600)
+            self.assertEqual(os.listdir(tmp), [], "bench_vp.sh left files behind")
+        return p
+
+    def test_a_short_run_reports_every_case_and_the_goal(self):
+        p = self.run_bench("--runs", "6", "--short", "1", "--long", "2")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        lines = p.stdout.splitlines()
+        inputs = ["repeated", "sequence"] if os.path.exists(
+            "/usr/share/doc/opencv-doc/examples/data/left01.jpg") else ["scene"]
+        for name in inputs:
+            for mode, sim in (("sequential", "10.00 fps simulated"), ("overlap", "30.01 fps simulated")):
+                row = [l for l in lines if l.split()[:2] == [mode, name]]
+                self.assertEqual(len(row), 1, p.stdout)
+                self.assertIn(sim, row[0])
+            for what in ("wall", "CPU"):
+                ratio = [l for l in lines if l.startswith(f"overlap / sequential, {name}, {what}: ")]
+                self.assertEqual(len(ratio), 1, p.stdout)
+                self.assertIn("95 % interval of the median", ratio[0])
+            self.assertEqual(len([l for l in lines if l.startswith(f"  the goal on {name}: overlap ")]), 1, p.stdout)
+
+    def test_bad_options_are_refused_in_one_line(self):
+        for args, what in ((["--runs", "0"], "0 is not a whole number"), (["--short", "3", "--long", "2"], "must exceed"),
+                           (["--frobnicate"], "unknown option --frobnicate")):
+            p = self.run_bench(*args)
+            self.assertEqual(p.returncode, 2, args)
+            self.assertEqual(p.stdout, "")
+            self.assertEqual(len(p.stderr.splitlines()), 1, p.stderr)
+            self.assertIn(what, p.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
