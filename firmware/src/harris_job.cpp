@@ -218,6 +218,13 @@ void harris_job::bring_up() {
     if (hal_.read32(accel.base + accel_regs::ID) != accel_regs::id_value)
         throw fw_error("Harris accelerator: wrong ID register");
     coord_capacity_ = hal_.read32(accel.base + accel_regs::COORD_CAPACITY);
+    // Phases 0..2 or PHASE_ALL: a firmware set up for the other architecture would have every
+    // phase refused (ERR_BAD_PHASE) after the sensors were brought up, so say so here.
+    const bool built_dedicated = hal_.read32(accel.base + accel_regs::CONFIG) & accel_regs::CONFIG_DEDICATED;
+    if (built_dedicated != cfg_.dedicated)
+        throw fw_error(std::string("Harris accelerator: CONFIG says it was built with the ") +
+                       (built_dedicated ? "dedicated" : "shared") + " architecture, the firmware is set up for the " +
+                       (cfg_.dedicated ? "dedicated" : "shared") + " one");
     hal_.write32(cmod.base + cmod_regs::CTRL, cmod_regs::CTRL_ABORT);  // no capture left from before
     for (unsigned cam = 0; cam < 2; ++cam) {
         probe_sensor(cam);

@@ -160,6 +160,8 @@ private:
                            0,     reg_rules::ro(),   [this] { return corners_.dropped; }};
     reg32 id_{*this, "ID", accel_regs::ID, accel_regs::id_value, reg_rules::ro()};
     reg32 coord_capacity_{*this, "COORD_CAPACITY", accel_regs::COORD_CAPACITY, timing_.coord_capacity, reg_rules::ro()};
+    reg32 config_{*this, "CONFIG", accel_regs::CONFIG,
+                  arch_ == accel_arch::dedicated ? accel_regs::CONFIG_DEDICATED : 0u, reg_rules::ro()};
 };
 
 }  // namespace hvp

@@ -90,6 +90,27 @@ TEST(accel, id_and_reset_values) {
     EXPECT_EQ(b.accel.feeding_br_count(), 18u);  // the paper's 18 feeding BRs
 }
 
+// CONFIG tells a driver which phases the accelerator runs; it is read-only, like ID.
+// (One board a process: each architecture is a test of its own.)
+void expect_config(hvp::accel_arch arch, uint32_t value) {
+    bench b("b", arch);
+    hvp::testing::expect_reports expect;  // the refused write warns
+    hvp::testing::run([&] {
+        EXPECT_EQ(b.read(CONFIG), value);
+        uint32_t v = ~value;
+        sc_time d = SC_ZERO_TIME;
+        EXPECT_EQ(hvp::test::transport(b.cpu, tlm::TLM_WRITE_COMMAND, CONFIG, &v, 4, d),
+                  tlm::TLM_COMMAND_ERROR_RESPONSE);
+        EXPECT_EQ(b.read(CONFIG), value);
+    });
+    EXPECT_TRUE(hvp::testing::reported("CONFIG"));
+}
+
+TEST(accel, config_of_the_shared_architecture_reads_0) { expect_config(hvp::accel_arch::shared, 0); }
+TEST(accel, config_of_the_dedicated_architecture_reads_dedicated) {
+    expect_config(hvp::accel_arch::dedicated, CONFIG_DEDICATED);
+}
+
 TEST(accel, misprogramming_is_refused_with_an_error_code_and_a_warning) {
     bench b("b");
     hvp::testing::expect_reports expect;

@@ -65,6 +65,32 @@ TEST(firmware, an_accelerator_error_stops_the_run_naming_the_phase) {
     EXPECT_TRUE(hvp::testing::reported("bad image size"));
 }
 
+// A firmware set up for the other architecture stops at bring-up, before it probes the
+// sensors, naming both; both ways round (one board a process).
+std::string mismatch_failure(hvp::accel_arch built, bool fw_dedicated) {
+    hvp::board_config cfg;
+    cfg.arch = built;
+    hvp::fw::job_config job;
+    job.dedicated = fw_dedicated;
+    const auto r = run_board(cfg, [&](hvp::fw::hal& h) { hvp::fw::harris_job(h, job).bring_up(); });
+    EXPECT_TRUE(r.finished);
+    return r.failure;
+}
+
+TEST(firmware, a_dedicated_accelerator_under_a_shared_firmware_stops_the_bring_up) {
+    EXPECT_NE(mismatch_failure(hvp::accel_arch::dedicated, false)
+                  .find("Harris accelerator: CONFIG says it was built with the dedicated architecture, the firmware "
+                        "is set up for the shared one"),
+              std::string::npos);
+}
+
+TEST(firmware, a_shared_accelerator_under_a_dedicated_firmware_stops_the_bring_up) {
+    EXPECT_NE(mismatch_failure(hvp::accel_arch::shared, true)
+                  .find("Harris accelerator: CONFIG says it was built with the shared architecture, the firmware "
+                        "is set up for the dedicated one"),
+              std::string::npos);
+}
+
 TEST(firmware, a_capture_that_does_not_finish_in_time_times_out) {
     hvp::fw::job_config job;
     job.capture_timeout_us = 1000;  // a VGA frame takes tens of milliseconds

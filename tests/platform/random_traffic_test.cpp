@@ -45,7 +45,7 @@ const reg_table accel_regs_table = [] {
     using namespace hvp::accel_regs;
     reg_table t = {{CTRL, true},       {STATUS, true}, {ERROR_CODE, false}, {IMAGE_BASE, true},
                    {ROW_STRIDE, true}, {WIDTH, true},  {HEIGHT, true},      {THRESHOLD, true}};
-    for (uint32_t o = CYCLES_TOTAL; o <= COORD_CAPACITY; o += 4) t.push_back({o, false});
+    for (uint32_t o = CYCLES_TOTAL; o <= CONFIG; o += 4) t.push_back({o, false});
     return t;
 }();
 const reg_table cmod_regs_table = [] {

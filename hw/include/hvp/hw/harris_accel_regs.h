@@ -8,8 +8,8 @@
 // cleared (write 1 to it). A bad setting does not start the phase: STATUS.ERROR is
 // set with ERROR_CODE saying why, and the model logs a warning. The line is high for
 // DONE or ERROR (with IRQ_EN), so a driver waiting for it checks ERROR first. Which
-// architecture the accelerator has (phases 0..2, or PHASE_ALL only) is the board's
-// build option, not a register: the firmware is configured with it.
+// architecture the accelerator was built with (phases 0..2, or PHASE_ALL only) is the
+// board's build option; CONFIG says which, so that a driver can check it or follow it.
 #pragma once
 
 #include <cstdint>
@@ -38,6 +38,7 @@ constexpr uint32_t CORNERS_STORED = 0x34;   // RO: of those, kept in its image's
 constexpr uint32_t CORNERS_DROPPED = 0x38;  // RO: found - stored (the BR was full)
 constexpr uint32_t ID = 0x3C;               // RO: id_value ("HR", version 1)
 constexpr uint32_t COORD_CAPACITY = 0x40;   // RO: entries of each coordinate BR (coord_entries by default)
+constexpr uint32_t CONFIG = 0x44;           // RO: how the accelerator was built (CONFIG_*)
 
 constexpr uint32_t id_value = 0x48520001;
 
@@ -59,6 +60,9 @@ constexpr uint32_t STATUS_BUSY = 1u << 0;
 constexpr uint32_t STATUS_DONE = 1u << 1;
 constexpr uint32_t STATUS_ERROR = 1u << 2;
 constexpr uint32_t STATUS_OVERFLOW = 1u << 3;  // a value did not fit its hardware width (last phase)
+
+// CONFIG
+constexpr uint32_t CONFIG_DEDICATED = 1u << 0;  // 1: dedicated BRs per module (PHASE_ALL only); 0: shared (phases 0..2)
 
 // ERROR_CODE
 enum error : uint32_t {
