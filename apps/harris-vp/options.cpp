@@ -179,8 +179,9 @@ options parse_options(int argc, char** argv) {
         "log-level", po::value(&o.log_level)->default_value(o.log_level),
         "error, warning, info or debug (debug adds every register access and I2C transfer, with simulated time)")(
         "accurate", po::bool_switch(&o.accurate),
-        "accurate mode: every 256-bit data buffer is its own DDR2 transaction (same clocks at BL4, slower)")(
-        "window", po::bool_switch(&o.window), "also show each DVI frame in a window")(
+        "accurate mode: every output data buffer (accel.data_buffer_bits, 256 by default) is its own DDR2 "
+        "transaction (same clocks at BL4, slower)")("window", po::bool_switch(&o.window),
+                                                    "also show each DVI frame in a window")(
         "quiet", po::bool_switch(&o.quiet),
         "print nothing but errors (no table, no warnings, whatever --log-level says)")(
         "set", po::value(&sets)->composing(),
