@@ -6,6 +6,7 @@
 #include "test_files.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -171,6 +172,85 @@ TEST(hvp_plot, a_sequential_frame_has_no_device_lane) {
                           "WHERE f.name = 'frame 1'"));
     for (const bar& b : bars) EXPECT_TRUE(b.lane == "step" || b.lane == "inner") << b.lane << " " << b.name;
     EXPECT_TRUE(std::any_of(bars.begin(), bars.end(), [](const bar& b) { return b.name == "capture"; }));
+}
+
+// --table: table2.png's figures as text. Each phase's mean time and occupancy while active are
+// report.json's (the same run, recorded), the paper's beside the shared board's phases, and
+// none beside the dedicated board's single phase; occupancies far below the paper's (no spare
+// feeding BRs) are printed as they are.
+std::vector<std::vector<std::string>> table_rows(const std::string& text) {
+    std::vector<std::vector<std::string>> rows;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+        std::vector<std::string> cells;
+        std::istringstream l(line);
+        for (std::string c; std::getline(l, c, '\t');) cells.push_back(c);
+        rows.push_back(cells);
+    }
+    return rows;
+}
+
+std::string fixed(double v, int digits) {
+    std::ostringstream o;
+    o.setf(std::ios::fixed);
+    o.precision(digits);
+    o << v;
+    return o.str();
+}
+
+TEST(hvp_plot, the_table_is_the_reports_phases_beside_the_papers) {
+    const struct {
+        const char* name;
+        const char* args;
+        std::vector<std::string> phases;
+        std::vector<std::string> paper_ms;
+    } cases[] = {
+        {"table_shared", "--frames 2", {"sogp", "cm", "nms"}, {"6.24", "6.16", "6.17"}},
+        {"table_dedicated", "--arch dedicated", {"all"}, {"-"}},
+        {"table_no_spares",
+         "--set accel.sogp.feeding_brs=5 --set accel.cm.feeding_brs=15 --set accel.nms.feeding_brs=14",
+         {"sogp", "cm", "nms"},
+         {"6.24", "6.16", "6.17"}},
+    };
+    for (const auto& c : cases) {
+        const fs::path db = scratch(std::string(c.name) + ".db"), out = scratch(c.name);
+        const auto r = run_command(std::string(HARRIS_VP) + " --quiet --save-frames none --out " + out.string() + " " +
+                                   c.args + " --record " + db.string());
+        ASSERT_EQ(r.status, 0) << r.err;
+        const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+        const auto p = run_command(std::string(HVP_PLOT) + " " + db.string() + " --table");
+        ASSERT_EQ(p.status, 0) << p.err;
+        const auto rows = table_rows(p.out);
+        ASSERT_EQ(rows.size(), c.phases.size() + 2) << p.out;
+        EXPECT_EQ(rows[0],
+                  (std::vector<std::string>{"phase", "ms", "occupancy_pct", "paper_ms", "paper_occupancy_pct"}));
+        const hvp::testing::recording_db rec(db);
+        double total = 0;  // the phases' own clocks, without the firmware's time between them
+        for (std::size_t i = 0; i < c.phases.size(); ++i) {
+            const auto& row = rows[i + 1];
+            ASSERT_EQ(row.size(), 5u) << p.out;
+            EXPECT_EQ(row[0], c.phases[i]) << c.name;
+            if (c.phases[i] == "all") {  // report.json gives each module the one phase's clocks
+                EXPECT_EQ(row[1], fixed(report["phases"]["sogp"]["ms"].get<double>(), 4)) << c.name;
+                const double occupancy = 100.0 * double(rec.integer("SELECT SUM(pixels) FROM phases")) /
+                                         double(rec.integer("SELECT SUM(clocks) FROM phases"));
+                EXPECT_EQ(row[2], fixed(occupancy, 2)) << c.name;
+            } else {
+                const auto& phase = report["phases"][c.phases[i]];
+                EXPECT_EQ(row[1], fixed(phase["ms"].get<double>(), 4)) << c.name;
+                EXPECT_EQ(row[2], fixed(100 * phase["occupancy_active"].get<double>(), 2)) << c.name;
+            }
+            total += report["phases"][c.phases[i] == "all" ? "sogp" : c.phases[i]]["ms"].get<double>();
+            EXPECT_EQ(row[3], c.paper_ms[i]) << c.name;
+            EXPECT_EQ(row[4] == "-", c.paper_ms[i] == "-") << c.name;
+        }
+        EXPECT_EQ(rows.back(),
+                  (std::vector<std::string>{"total", fixed(total, 4), "-", c.phases.size() == 3 ? "18.57" : "-", "-"}))
+            << c.name;
+        if (std::string(c.name) == "table_no_spares") {  // every row waits for its read
+            for (std::size_t k = 1; k <= 3; ++k) EXPECT_LT(std::stod(rows[k][2]), 90.0) << p.out;
+        }
+    }
 }
 
 // A failed run's recording (the firmware stopped at its first phase) has frame 0's step but no
