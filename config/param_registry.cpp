@@ -271,6 +271,10 @@ void settings::load_file(const std::string& path, origin from) {
         std::string what = e.what();
         const auto colon = what.find("]: ");  // drop "[json.exception.parse_error.101] "
         throw param_error("is not valid JSON (" + (colon == std::string::npos ? what : what.substr(colon + 3)) + ")");
+    } catch (const nlohmann::json::exception& e) {  // out_of_range.406: 1e999, a number no double holds
+        std::string what = e.what();
+        const auto end = what.find("] ");  // drop "[json.exception.out_of_range.406] "
+        throw param_error("is not valid JSON (" + (end == std::string::npos ? what : what.substr(end + 2)) + ")");
     }
     if (!j.is_object()) throw param_error("is not a JSON object of parameter names");
     std::vector<std::pair<std::string, nlohmann::json>> flat;

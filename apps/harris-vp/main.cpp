@@ -64,14 +64,6 @@ int sc_main(int argc, char** argv) {
     auto& sources = in.sources;
     hvp::app::install_report_handler(o);
 
-    std::unique_ptr<hvp::app::output_folder> out;
-    try {
-        out = std::make_unique<hvp::app::output_folder>(o.out);
-    } catch (const std::exception& e) {
-        std::cerr << "harris-vp: --out " << e.what() << "\n";
-        return hvp::app::exit_usage;
-    }
-
     hvp::fw::job_config job;
     job.frames = uint32_t(o.frames);
     hvp::board_config cfg;
@@ -84,7 +76,7 @@ int sc_main(int argc, char** argv) {
         hvp::add_stereo_resources(with_matcher, cfg.stereo, hvp::app::stereo_params(*o.params));
         report.set_resources(with_matcher);
     }
-    report.set_provenance(o.params->to_json(), hvp::app::provenance(o));
+    report.set_provenance(o.params->to_json(), in.provenance);
     hvp::app::progress_line progress(!o.quiet, o.frames, progress_after_s);
     uint64_t captured = 0;
     std::unique_ptr<hvp::app::frame_outputs> outputs;
@@ -116,7 +108,6 @@ int sc_main(int argc, char** argv) {
             hvp::fw::harris_job(hal, job).run(on_frame);
     };
     hvp::ml501_board board("ml501", cfg, paced(std::move(sources[0]), 0), paced(std::move(sources[1]), 1), firmware);
-    outputs = std::make_unique<hvp::app::frame_outputs>(*out, o, board.dvi_encoder.name());
     // Times from the clock's period as simulated (whole picoseconds), as the recording and the
     // timeline have them: at 75 MHz that is 13,333 ps, 75.0019 MHz.
     const double clock_ps = board.clock_period().to_seconds() * 1e12;
@@ -126,7 +117,6 @@ int sc_main(int argc, char** argv) {
         outputs->picture_shown(f);
         system->picture_shown(f.tag, uint64_t(sc_time_stamp().to_seconds() * 1e9 + 0.5));
     });
-    outputs->set_rig(hvp::app::stereo_rig(*o.params), int(job.width), int(job.height));
     if (job.overlap) images_taken = [&board](unsigned side) { return board.cmod.images_taken(side); };
     const sc_time clk = board.clock_period();
     clock_now = [&] { return uint64_t(sc_time_stamp() / clk + 0.5); };
@@ -144,11 +134,22 @@ int sc_main(int argc, char** argv) {
         if (!o.record.empty())
             recording = std::make_unique<hvp::app::run_recording>(
                 o.record, board, window_ps,
-                hvp::app::run_recording::run_facts{o.params->to_json(), hvp::app::provenance(o), o.frames});
+                hvp::app::run_recording::run_facts{o.params->to_json(), in.provenance, o.frames});
     } catch (const std::exception& e) {
         std::cerr << "harris-vp: --record " << e.what() << "\n";
         return hvp::app::exit_usage;
     }
+    // The --out folder last of the files a refusal can still stop: making it removes the
+    // earlier run's outputs, which a run refused here must leave as they were.
+    std::unique_ptr<hvp::app::output_folder> out;
+    try {
+        out = std::make_unique<hvp::app::output_folder>(o.out);
+    } catch (const std::exception& e) {
+        std::cerr << "harris-vp: --out " << e.what() << "\n";
+        return hvp::app::exit_usage;
+    }
+    outputs = std::make_unique<hvp::app::frame_outputs>(*out, o, board.dvi_encoder.name());
+    outputs->set_rig(hvp::app::stereo_rig(*o.params), int(job.width), int(job.height));
     std::unique_ptr<hvp::app::vcd_signals> signals;  // --trace's, beside the interrupt lines
     board.accel.on_phase_start([&](uint32_t phase, uint32_t image) {
         report.phase_started(clock_now(), snapshot(board.memory.stats()));

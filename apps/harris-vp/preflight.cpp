@@ -1,9 +1,12 @@
 #include "preflight.h"
+#include "input_hashes.h"
 
 #include "imaging/frame_sources.h"
 #include "imaging/opencv_io.h"
 #include "imaging/rgb555.h"
 
+#include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -11,6 +14,10 @@
 #include <iterator>
 #include <string>
 #include <utility>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -105,16 +112,90 @@ void check_output_files(const options& o) {
     const auto st = fs::status(o.record, ec);
     if (!o.record.empty() && fs::exists(st) && !fs::is_regular_file(st))
         usage_error("--record " + o.record + ": is not a regular file (the recording is a new database made there)");
+    // An existing recording is removed first: that needs its folder, not only the file, writable.
+    if (!o.record.empty() && fs::exists(st) && !imaging::can_create_in(resolved(o.record).parent_path().string()))
+        usage_error("--record " + o.record + ": its folder cannot be written (the recording replaces the file)");
+}
+
+// An input harris-vp reads more than once (checked, decoded, hashed) must be a file: a pipe
+// would give each reader another part of the stream, a FIFO with no writer would hang.
+void check_regular_input(const std::string& opt, const std::string& spec) {
+    std::error_code ec;
+    const auto st = fs::status(spec, ec);
+    if (!ec && fs::exists(st) && !fs::is_directory(st) && !fs::is_regular_file(st))
+        usage_error(opt + spec +
+                    ": is not a regular file (a pipe or a device; harris-vp reads its inputs more than once)");
+}
+
+// Every file an input uses, against what the run removes or writes: an earlier run's outputs
+// in --out are removed when the run starts, and --trace, --timeline and --record are written.
+void check_inputs_against_outputs(const options& o, const nlohmann::ordered_json& provenance) {
+    const fs::path out = resolved(o.out);
+    const std::pair<const char*, const std::string*> outputs[] = {
+        {"--trace", &o.trace}, {"--timeline", &o.timeline}, {"--record", &o.record}};
+    for (const char* side : {"left", "right"}) {
+        const auto& input = provenance.at("inputs").at(side);
+        if (!input.contains("files")) continue;  // the built-in scene
+        for (const auto& f : input.at("files")) {
+            const std::string path = f.at("path").get<std::string>();
+            const fs::path p = resolved(path);
+            const std::string opt = std::string("--") + side + " " + path;
+            if (is_run_output(out, p))
+                usage_error(opt + ": is an earlier run's output in --out " + o.out +
+                            ", which this run removes first (copy it elsewhere)");
+            for (const auto& [option, file] : outputs)
+                if (!file->empty() && resolved(*file) == p)
+                    usage_error(std::string(option) + " " + *file + ": is the --" + side +
+                                " input, which the run would overwrite");
+        }
+    }
 }
 
 }  // namespace
 
+// --window: OpenCV's highgui (loaded only for it, imaging/opencv_io.h) on Qt, which aborts
+// the process when it cannot reach the display. So a child process shows a window first: if
+// it dies, or has no answer within 10 s, the run is refused. Done first, while the process
+// has no other thread (the picture readers start with the sources), so that the fork is safe.
+void check_window() {
+    auto set = [](const char* v) {
+        const char* s = std::getenv(v);
+        return s && *s;
+    };
+    if (!set("DISPLAY") && !set("WAYLAND_DISPLAY") && !set("QT_QPA_PLATFORM"))
+        usage_error("--window: no display to show it on (DISPLAY, WAYLAND_DISPLAY and QT_QPA_PLATFORM are unset)");
+    try {
+        imaging::opencv();
+    } catch (const std::exception& e) {
+        usage_error(std::string("--window: ") + e.what());
+    }
+    std::fflush(nullptr);
+    const pid_t child = fork();
+    if (child == 0) {
+        const int null = open("/dev/null", O_WRONLY);
+        if (null >= 0) dup2(null, 2), dup2(null, 1);  // Qt's messages are the parent's to sum up
+        alarm(10);
+        imaging::opencv().show("harris-vp: checking the display", cv::Mat(8, 8, CV_8UC3, cv::Scalar(0, 0, 0)));
+        _exit(0);
+    }
+    int status = 0;
+    if (child < 0 || waitpid(child, &status, 0) != child) return;  // cannot tell: the run will
+    const char* display = std::getenv("WAYLAND_DISPLAY") ? "WAYLAND_DISPLAY" : "DISPLAY";
+    const std::string where = std::getenv(display) ? std::string(display) + "=" + std::getenv(display) : "the display";
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM)
+        usage_error("--window: no answer from " + where + " within 10 s");
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        usage_error("--window: cannot open a window on " + where + " (Qt cannot reach it)");
+}
+
 checked_inputs preflight(const options& o) {
+    if (o.window) check_window();
     checked_inputs in;
     auto& sources = in.sources;
     const std::string* specs[2] = {&o.left, &o.right};
     for (int i = 0; i < 2; ++i) {
         const std::string opt = i ? "--right: " : "--left: ";
+        check_regular_input(opt, *specs[i]);
         try {
             sources[i] = hvp::open_frame_source(*specs[i]);
         } catch (const std::exception& e) {
@@ -134,21 +215,12 @@ checked_inputs preflight(const options& o) {
     check_writable("--timeline", o.timeline);
     check_writable("--record", o.record);
     check_output_files(o);
-    // The window is OpenCV's highgui, which is loaded only for it (imaging/opencv_io.h).
-    if (o.window) {
-        // Without one, Qt aborts the process at the first frame.
-        auto set = [](const char* v) {
-            const char* s = std::getenv(v);
-            return s && *s;
-        };
-        if (!set("DISPLAY") && !set("WAYLAND_DISPLAY") && !set("QT_QPA_PLATFORM"))
-            usage_error("--window: no display to show it on (DISPLAY, WAYLAND_DISPLAY and QT_QPA_PLATFORM are unset)");
-        try {
-            imaging::opencv();
-        } catch (const std::exception& e) {
-            usage_error(std::string("--window: ") + e.what());
-        }
+    try {
+        in.provenance = provenance(o);
+    } catch (const std::exception& e) {
+        usage_error(e.what());
     }
+    check_inputs_against_outputs(o, in.provenance);
     return in;
 }
 

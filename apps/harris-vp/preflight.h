@@ -6,6 +6,8 @@
 #include "imaging/frame_sources.h"
 #include "options.h"
 
+#include <nlohmann/json.hpp>
+
 #include <memory>
 
 namespace hvp::app {
@@ -16,11 +18,16 @@ constexpr const char* output_manifest = ".harris-vp-outputs";
 
 struct checked_inputs {
     std::unique_ptr<hvp::frame_source> sources[2];  // left, right
+    // report.json's "provenance" (input_hashes.h): every input file read and hashed here, so
+    // that a file that cannot be read is refused before anything is removed or written.
+    nlohmann::ordered_json provenance;
 };
 
 // Opens and checks the inputs and outputs the options name: every frame the run will
-// use (frame_source::check_frames), --out (without creating it: it is made when the
-// first output is written) and --trace; on a problem calls usage_error (one line,
+// use (frame_source::check_frames), every input file (a regular file, read whole for its
+// hash, neither one of the outputs in --out that the run removes nor an output file the
+// run writes), --out (without creating it: it is made when the first output is written)
+// and --trace, --timeline and --record; on a problem calls usage_error (one line,
 // exit_usage). Creates nothing.
 checked_inputs preflight(const options& o);
 

@@ -296,8 +296,11 @@ void write_facts(database& db, hvp::ml501_board& board, uint64_t window_ps, cons
     put("schema_version", 1);
     put("version", f.provenance.value("version", std::string()));
     put("git_revision", f.provenance.value("git_revision", std::string()));
-    put("inputs", f.provenance.contains("inputs") ? f.provenance.at("inputs").dump() : std::string("{}"));
-    put("provenance", f.provenance.dump());
+    // File names need not be UTF-8: their other bytes are written as U+FFFD, as report.json does.
+    constexpr auto replace = nlohmann::ordered_json::error_handler_t::replace;
+    put("inputs",
+        f.provenance.contains("inputs") ? f.provenance.at("inputs").dump(-1, ' ', false, replace) : std::string("{}"));
+    put("provenance", f.provenance.dump(-1, ' ', false, replace));
     put("clock_mhz", 1e6 / double(clock_ps));
     put("clock_ps", clock_ps);
     put("memory_clock_ps", tck_ps);

@@ -267,13 +267,16 @@ ojson run_report::json() const {
 void run_report::write_json(std::ostream& out) const {
     ojson j = summary_json();
     j["per_frame"] = ojson::array();
-    std::string head = j.dump(2);
+    // Names come from the file system, which does not promise UTF-8 (a Latin-1 "caf\xe9.jpg"):
+    // such bytes are written as U+FFFD rather than stopping the report.
+    constexpr auto replace = ojson::error_handler_t::replace;
+    std::string head = j.dump(2, ' ', false, replace);
     static const std::string empty_tail = "\"per_frame\": []\n}";
     head.resize(head.size() - empty_tail.size());  // the document ends with its last key
     out << head << "\"per_frame\": [";
     for (std::size_t i = 0; i < frames_.size(); ++i) {
         out << (i ? ",\n    " : "\n    ");
-        const std::string entry = frame_json(frames_[i]).dump(2);
+        const std::string entry = frame_json(frames_[i]).dump(2, ' ', false, replace);
         std::size_t from = 0;
         for (std::size_t nl; (nl = entry.find('\n', from)) != std::string::npos; from = nl + 1)
             out << std::string_view(entry).substr(from, nl + 1 - from) << "    ";  // one array level deeper

@@ -14,7 +14,9 @@ target_compile_definitions(outputs_tests PRIVATE HARRIS_VP="$<TARGET_FILE:harris
 add_dependencies(outputs_tests harris-vp)
 # Nothing in the test calls into sc_testing.cpp, whose sc_main libsystemc's main() needs.
 target_link_options(outputs_tests PRIVATE "LINKER:--undefined=sc_main")
-hvp_add_gtest(cli_tests e2e SOURCES cli_test.cpp LIBS hvp_memory_sources opencv_imgcodecs hvp_test_files)
+hvp_add_gtest(cli_tests e2e SOURCES cli_test.cpp ../observability/sqlite_query.cpp
+  LIBS hvp_memory_sources opencv_imgcodecs hvp_test_files nlohmann_json::nlohmann_json PkgConfig::SQLITE3)
+target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../observability)
 target_compile_definitions(cli_tests PRIVATE HARRIS_VP="$<TARGET_FILE:harris-vp>")
 add_dependencies(cli_tests harris-vp)
 # The report handler harris-vp installs, built from its source, in simulations of its own.

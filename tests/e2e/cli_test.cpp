@@ -2,9 +2,11 @@
 // form, filtered by --quiet and --log-level) and its refusals (bad input never starts
 // a run: exit status 2, one line naming the problem, nothing written).
 #include "imaging/memory_sources.h"
+#include "sqlite_query.h"
 #include "test_files.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
@@ -320,6 +322,68 @@ TEST(cli_refuses, output_files_that_collide_with_each_other_or_with_the_run_s_ou
     EXPECT_TRUE(fs::exists(mine));
     EXPECT_EQ(vp("--quiet --frames 1 --out " + o).status, 0);
     EXPECT_TRUE(fs::exists(mine)) << "not the run's: a rerun leaves it";
+}
+
+// Inputs against what the run removes and writes: an earlier run's picture in --out (the run
+// removes those first), an output file that is the input, a pipe or a FIFO (read more than
+// once, or never answered). Each is refused in one line, and the earlier run's outputs and
+// the input are left as they were.
+TEST(cli_refuses, inputs_the_run_would_remove_or_overwrite_or_cannot_read_twice) {
+    const fs::path out = scratch("inputs_out"), dir = scratch("inputs_files");
+    fs::create_directories(dir);
+    ASSERT_EQ(vp("--quiet --frames 1 --out " + out.string()).status, 0);
+    const auto listing = [&] {
+        return hvp::testing::run_command("cd " + out.string() + " && find . -type f | sort && cat */*.csv").out;
+    };
+    const std::string before = listing(), o = out.string();
+    const std::string shown = o + "/frame0000/left.png";
+    const std::string picture = (dir / "in.jpg").string();
+    fs::copy_file(data_dir + "left01.jpg", picture);
+    const std::string fifo = (dir / "a_pipe").string();
+    ASSERT_EQ(hvp::testing::run_command("mkfifo " + fifo).status, 0);
+    const refusal cases[] = {
+        {"--left " + shown, "--left " + shown + ": is an earlier run's output in --out " + o +
+                                ", which this run removes first (copy it "
+                                "elsewhere)"},
+        {"--right " + o + "/frame0000 --frames 1",  // a folder of the earlier run's pictures
+         "--right " + o + "/frame0000/left.png: is an earlier run's output in --out " + o +
+             ", which this run removes first (copy it elsewhere)"},
+        {"--left " + picture + " --record " + picture,
+         "--record " + picture + ": is the --left input, which the run would overwrite"},
+        {"--right " + picture + " --timeline " + (dir / "." / "in.jpg").string(),
+         "--timeline " + (dir / "." / "in.jpg").string() + ": is the --right input, which the run would overwrite"},
+        {"--left " + fifo,
+         "--left: " + fifo + ": is not a regular file (a pipe or a device; harris-vp reads its inputs more than once)"},
+    };
+    for (const auto& c : cases) {
+        const auto r = vp(c.args + " --out " + o);
+        EXPECT_EQ(r.status, 2) << c.args << ": " << r.err;
+        EXPECT_EQ(r.err, "harris-vp: " + c.message + "\n") << c.args;
+        EXPECT_EQ(listing(), before) << c.args << ": the earlier run's outputs changed";
+    }
+    EXPECT_EQ(slurp(picture), slurp(data_dir + "left01.jpg")) << "the input was overwritten";
+}
+
+// A file name that is not UTF-8 (Latin-1 "cafe" with an acute e, legal on Linux): the run
+// goes through, report.json and the recording are JSON with U+FFFD for the byte, and the
+// input's hash is its bytes'.
+TEST(cli_accepts, an_input_whose_name_is_not_utf8) {
+    const fs::path dir = scratch("latin1"), out = scratch("latin1_out"), db = scratch("latin1.db");
+    fs::create_directories(dir);
+    const std::string name = (dir / "caf\xe9.jpg").string();
+    fs::copy_file(data_dir + "left01.jpg", name);
+    const auto r = vp("--quiet --left '" + name + "' --out " + out.string() + " --record " + db.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+    const auto& left = report["provenance"]["inputs"]["left"];
+    EXPECT_EQ(left["spec"], (dir / "caf\xEF\xBF\xBD.jpg").string());
+    const auto plain = vp("--quiet --left " + data_dir + "left01.jpg --out " + scratch("latin1_plain").string());
+    ASSERT_EQ(plain.status, 0) << plain.err;
+    const auto same = nlohmann::json::parse(slurp(scratch("latin1_plain") / "report.json"));
+    EXPECT_EQ(left["fnv1a64"], same["provenance"]["inputs"]["left"]["fnv1a64"]);
+    const auto inputs = hvp::testing::recording_db(db).rows("SELECT value FROM run_info WHERE key = 'inputs'");
+    ASSERT_EQ(inputs.size(), 1u);
+    EXPECT_EQ(nlohmann::json::parse(inputs[0][0])["left"]["spec"], left["spec"]);
 }
 
 TEST(cli_accepts, ddr2_grades_in_any_case_save_frames_and_a_trace_named_as_given) {

@@ -250,6 +250,13 @@ TEST(e2e, window_shows_through_the_opencv_module_or_says_why_not) {
     EXPECT_EQ(
         none.err,
         "harris-vp: --window: no display to show it on (DISPLAY, WAYLAND_DISPLAY and QT_QPA_PLATFORM are unset)\n");
+    // A display nobody answers on: Qt would abort the run at its first frame, after --out's
+    // earlier outputs were removed; refused before, and they stay.
+    const auto unreachable = run("env -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM DISPLAY=:97 " + std::string(HARRIS_VP),
+                                 "--window --out " + shown.string());
+    EXPECT_EQ(unreachable.status, 2) << unreachable.err;
+    EXPECT_EQ(unreachable.err, "harris-vp: --window: cannot open a window on DISPLAY=:97 (Qt cannot reach it)\n");
+    EXPECT_TRUE(fs::exists(shown / "frame0000/left.png"));
 }
 
 TEST(e2e, window_without_the_opencv_module_is_one_line_naming_it_and_status_2) {

@@ -255,6 +255,8 @@ TEST(params, every_refusal_is_exit_2_and_one_line_before_anything_runs) {
     hvp::testing::write_file(unknown, R"({"board": {"clock_hz": 5}})");
     hvp::testing::write_file(twice, R"({"board.clock_mhz": 50, "board": {"clock_mhz": 60}})");
     hvp::testing::write_file(array, "[1, 2]");
+    const fs::path huge = scratch("huge.json");  // valid JSON, but no double holds it
+    hvp::testing::write_file(huge, R"({"board.clock_mhz": 1e999})");
     const std::pair<std::string, std::string> cases[] = {
         {"--set board.clok_mhz=1", "--set board.clok_mhz is not a parameter (did you mean board.clock_mhz?)"},
         {"--set board.clock_mhz", "--set board.clock_mhz is not NAME=VALUE"},
@@ -291,6 +293,8 @@ TEST(params, every_refusal_is_exit_2_and_one_line_before_anything_runs) {
          "--config " + unknown.string() + ": board.clock_hz is not a parameter (did you mean board.clock_mhz?)"},
         {"--config " + twice.string(), "--config " + twice.string() + ": board.clock_mhz is given twice"},
         {"--config " + array.string(), "--config " + array.string() + ": is not a JSON object of parameter names"},
+        {"--config " + huge.string(),
+         "--config " + huge.string() + ": is not valid JSON (number overflow parsing '1e999')"},
         {"--config " + same_key.string(), "--config " + same_key.string() + ": fw.pipeline is given twice"},
         {"--config " + same_group.string(), "--config " + same_group.string() + ": fw is given twice"},
         {"--config " + folder.string(), "--config " + folder.string() + ": is a folder, not a JSON file"},
