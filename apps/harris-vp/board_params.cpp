@@ -114,7 +114,9 @@ void add_stereo_params(config::registry& r) {
     r.add(integer("stereo.baseline_mm", uint64_t(rig.baseline_mm), "mm", 1, 10000, "the rig's baseline",
                   "assumption about the robot"));
     r.add(integer("fw.stereo_timeout_us", 200000, "us", 1, 100000000,
-                  "how long the firmware waits for the stereo matcher", "assumption"));
+                  "how long the firmware waits for the stereo matcher (a relaxation with many candidates, a "
+                  "large radius and many iterations can take seconds)",
+                  "assumption"));
 }
 
 const char* arch_name(accel_arch a) { return a == accel_arch::dedicated ? "dedicated" : "shared"; }
@@ -333,7 +335,21 @@ std::string board_problem(const config::settings& s) {
     return "";
 }
 
+std::string timeout_hint(const std::string& failure) {
+    if (failure.find(": timed out after ") == std::string::npos) return "";
+    // The firmware's step names (harris_job.cpp, pipelined_job.cpp, stereo_step.cpp).
+    const std::pair<const char*, const char*> steps[] = {{"stereo matching", "fw.stereo_timeout_us"},
+                                                         {"phase on the", "fw.phase_timeout_us"},
+                                                         {"stereo capture", "fw.capture_timeout_us"}};
+    for (const auto& [step, param] : steps)
+        if (failure.find(step) != std::string::npos) return std::string(" (") + param + " sets the limit)";
+    return "";
+}
+
 std::string stereo_problem(const config::settings& s) {
+    // The one check between two parameters, in their names (the rest are each one's range).
+    if (const uint64_t lo = s.integer("stereo.min_disparity"), hi = s.integer("stereo.max_disparity"); lo > hi)
+        return "stereo.min_disparity=" + std::to_string(lo) + " is above stereo.max_disparity=" + std::to_string(hi);
     try {
         stereo_params(s).validate();
         stereo_rig(s).validate();

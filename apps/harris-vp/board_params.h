@@ -38,6 +38,9 @@ std::string board_problem(const config::settings& s);
 stereo::params stereo_params(const config::settings& s);
 stereo::rig stereo_rig(const config::settings& s);
 std::string stereo_problem(const config::settings& s);
+// For a firmware failure that is one of its timeouts, " (NAME sets the limit)" naming the
+// parameter that sets it; "" for any other failure (the firmware knows no parameter names).
+std::string timeout_hint(const std::string& failure);
 void apply_stereo(const config::settings& s, board_config& board, fw::job_config& job);
 
 }  // namespace hvp::app

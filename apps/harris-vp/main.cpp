@@ -267,7 +267,7 @@ int sc_main(int argc, char** argv) {
         } else if (!board.cpu.finished())
             failure = "the simulation ended before the firmware finished";
         else if (!board.cpu.failure().empty())
-            failure = "firmware: " + board.cpu.failure();
+            failure = "firmware: " + board.cpu.failure() + hvp::app::timeout_hint(board.cpu.failure());
     }
     const std::string output_error = outputs->finish(done);
     if (failure.empty() && !output_error.empty()) failure = output_error;

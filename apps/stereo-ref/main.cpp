@@ -11,6 +11,8 @@
 
 #include <boost/program_options.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <fstream>
 #include <functional>
@@ -29,18 +31,28 @@ constexpr int exit_usage = 2;
     std::exit(exit_usage);
 }
 
-// The whole text as a decimal integer, else a one-line failure naming the option.
-long long to_integer(const std::string& option, const std::string& text) {
+// The whole text as a decimal integer in lo..hi, else a one-line failure naming the option.
+// (The range keeps a value from wrapping in the int it is stored in before it is checked.)
+long long to_integer(const std::string& option, const std::string& text, long long lo, long long hi) {
     std::size_t used = 0;
     long long v = 0;
+    bool range = false;
     try {
         v = std::stoll(text, &used);
+    } catch (const std::out_of_range&) {
+        range = true;
     } catch (const std::exception&) {
         used = 0;
     }
-    if (text.empty() || used != text.size()) fail("--" + option + " '" + text + "' is not an integer");
-    if (v < -1000000000LL || v > 1000000000LL) fail("--" + option + " " + text + " is out of range");
+    if (!range && (text.empty() || used != text.size())) fail("--" + option + " '" + text + "' is not an integer");
+    if (range || v < lo || v > hi)
+        fail("--" + option + " " + text + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
     return v;
+}
+
+std::string lower(std::string s) {
+    for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
 }
 
 // "640x480" -> {640, 480}; both sides 1..16384.
@@ -95,9 +107,11 @@ int main(int argc, char** argv) {
         const char* help;
         std::function<void(long long)> set;
         long long initial;
+        long long lo = -1000000000LL, hi = 1000000000LL;  // what the field holds; its own check follows
     };
     const std::vector<int_option> ints = {
-        {"threshold", "Harris CM threshold, >= 0", [&](long long v) { hp.threshold = v; }, hp.threshold},
+        {"threshold", "Harris CM threshold, 0..4294967295 (as harris-vp's --threshold)",
+         [&](long long v) { hp.threshold = v; }, hp.threshold, 0, 4294967295LL},
         {"window", "cost window side, odd, 3..15", [&](long long v) { p.window = int(v); }, p.window},
         {"min-disparity", "pixels, 0..255", [&](long long v) { p.min_disparity = int(v); }, p.min_disparity},
         {"max-disparity", "pixels, min-disparity..255", [&](long long v) { p.max_disparity = int(v); },
@@ -132,7 +146,10 @@ int main(int argc, char** argv) {
         "cost", po::value(&cost_text)->default_value(cost_text), "window cost: sad | census")(
         "no-subpixel", "search: integer disparities only")("csv", po::value(&csv_path),
                                                            "write the matches to FILE (default: standard output)")(
-        "size", po::value(&size_text), "resize both pictures to WxH first (INTER_AREA)");
+        "size", po::value(&size_text), "resize both pictures to WxH first (INTER_AREA)")(
+        "qvga",
+        "see the pictures as the OV7720s in QVGA mode do: fitted to 640x480, each 2x2 block averaged "
+        "(320x240; harris-vp --set sensor.resolution=qvga)");
     for (std::size_t i = 0; i < ints.size(); ++i)
         opts.add_options()(ints[i].name, po::value(&int_text[i])->default_value(std::to_string(ints[i].initial)),
                            ints[i].help);
@@ -147,26 +164,40 @@ int main(int argc, char** argv) {
 
     // Each option is checked as it is set, so that the message names the option given.
     try {
-        p.algo = stereo::parse_algorithm(algo_text);
+        p.algo = stereo::parse_algorithm(lower(algo_text));  // any case, as harris-vp's parameters
     } catch (const std::invalid_argument& e) {
         fail(std::string("--algorithm: ") + e.what());
     }
     try {
-        p.cost = stereo::parse_cost(cost_text);
+        p.cost = stereo::parse_cost(lower(cost_text));
     } catch (const std::invalid_argument& e) {
         fail(std::string("--cost: ") + e.what());
     }
     p.subpixel = !vm.count("no-subpixel");
-    for (std::size_t i = 0; i < ints.size(); ++i) {
-        ints[i].set(to_integer(ints[i].name, int_text[i]));
-        try {
-            p.validate();
-            rig.validate();
-            hp.validate();
-        } catch (const std::invalid_argument& e) {
-            fail(std::string("--") + ints[i].name + " " + int_text[i] + ": " + e.what());
+    // Every value first, then the checks: a check between two options (min <= max disparity)
+    // must see both as given, whatever their order on the command line.
+    for (std::size_t i = 0; i < ints.size(); ++i)
+        ints[i].set(to_integer(ints[i].name, int_text[i], ints[i].lo, ints[i].hi));
+    try {
+        p.validate();
+        rig.validate();
+        hp.validate();
+    } catch (const std::invalid_argument& e) {
+        // Named by the first option given that the message is about (its field, as "min_disparity").
+        const std::string what = e.what();
+        for (std::size_t i = 0; i < ints.size(); ++i) {
+            std::string field = ints[i].name;
+            std::replace(field.begin(), field.end(), '-', '_');
+            if (!vm[ints[i].name].defaulted() && what.find(field) != std::string::npos)
+                fail(std::string("--") + ints[i].name + " " + int_text[i] + ": " + what);
         }
+        fail(what);
     }
+    if (vm.count("size") && vm.count("qvga")) fail("--size and --qvga both set the pictures' size: give one");
+    // The CSV's file before the work, so that a wrong path does not wait for the matching.
+    if (vm.count("csv"))
+        if (const std::string why = imaging::why_not_writable(csv_path); !why.empty())
+            fail("--csv " + csv_path + ": " + why);
 
     cv::Mat left8, right8;
     std::string source = "built-in textured stereo scene";
@@ -179,6 +210,10 @@ int main(int argc, char** argv) {
             left8 = imaging::load_picture(pictures[0]);
             right8 = imaging::load_picture(pictures[1]);
             source = pictures[0] + " + " + pictures[1];
+        }
+        if (vm.count("qvga")) {
+            left8 = imaging::qvga_view(left8);
+            right8 = imaging::qvga_view(right8);
         }
         if (vm.count("size")) {
             const auto [w, h] = to_size(size_text);

@@ -171,7 +171,11 @@ TEST(stereo_ref, bad_input_gives_one_line_status_2_and_writes_nothing) {
         {pics + "--window 4", "--window"},
         {pics + "--window 17", "--window"},
         {pics + "--max-disparity 300", "--max-disparity"},
-        {pics + "--min-disparity 50 --max-disparity 40", "--max-disparity"},
+        {pics + "--min-disparity 50 --max-disparity 40", "--min-disparity 50: "},
+        {pics + "--max-disparity 40 --min-disparity 50", "--min-disparity 50: "},
+        {pics + "--threshold 4294967296", "--threshold 4294967296 is outside 0..4294967295"},
+        {pics + "--window 4294967299", "--window 4294967299 is outside"},  // would wrap to 3 in an int
+        {pics + "--radius 99999999999999999999", "--radius 99999999999999999999 is outside"},
         {pics + "--uniqueness 0", "--uniqueness"},
         {pics + "--uniqueness 1.5", "--uniqueness"},
         {pics + "--lr-tolerance -2", "--lr-tolerance"},
@@ -182,6 +186,7 @@ TEST(stereo_ref, bad_input_gives_one_line_status_2_and_writes_nothing) {
         {pics + "--baseline x", "--baseline"},
         {pics + "--size 0x10", "--size"},
         {pics + "--size big", "--size"},
+        {pics + "--size 320x240 --qvga", "--size and --qvga both set the pictures' size: give one"},
         {pics + "--no-such-option", "no-such-option"},
         {pics + "--csv /no/such/dir/m.csv", "/no/such/dir/m.csv"},
     };
@@ -195,6 +200,33 @@ TEST(stereo_ref, bad_input_gives_one_line_status_2_and_writes_nothing) {
         EXPECT_EQ(r2.out, "") << args;
         EXPECT_FALSE(fs::exists(csv)) << args;
     }
+}
+
+// Values the board takes, which the reference took wrongly or refused: a minimum disparity above
+// the default maximum (checked against the maximum given, in either order), thresholds up to
+// 2^32 - 1, the algorithm and cost in any case.
+TEST(stereo_ref, accepts_what_harris_vp_accepts) {
+    const pair_files f = write_pair();
+    const std::string pics = f.left.string() + " " + f.right.string();
+    stereo::params p;
+    p.min_disparity = 120;
+    p.max_disparity = 200;
+    for (const char* order : {" --min-disparity 120 --max-disparity 200", " --max-disparity 200 --min-disparity 120"}) {
+        const auto r = run(pics + order);
+        ASSERT_EQ(r.status, 0) << order << ": " << r.err;
+        EXPECT_EQ(r.out, expected_csv(f.l8, f.r8, p)) << order;
+    }
+    harris::params hp;
+    hp.threshold = 4294967295LL;
+    const auto t = run(pics + " --threshold 4294967295");
+    ASSERT_EQ(t.status, 0) << t.err;
+    EXPECT_EQ(t.out, expected_csv(f.l8, f.r8, {}, {}, hp));
+    stereo::params cp;
+    cp.algo = stereo::algorithm::relaxation;
+    cp.cost = stereo::cost_kind::census;
+    const auto c = run(pics + " --algorithm Relaxation --cost CENSUS");
+    ASSERT_EQ(c.status, 0) << c.err;
+    EXPECT_EQ(c.out, expected_csv(f.l8, f.r8, cp));
 }
 
 TEST(stereo_ref, help_lists_the_options) {

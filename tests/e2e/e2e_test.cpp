@@ -190,6 +190,11 @@ TEST(e2e, ddr2_use_adds_up_to_the_ddr2_s_bytes_whatever_the_display_scans) {
         const auto& whole = j["ddr2"]["whole_run"];
         EXPECT_EQ(double(sum), whole["bytes_read"].get<double>() + whole["bytes_written"].get<double>()) << name;
         EXPECT_GT(u["accelerator"]["bytes"].get<uint64_t>(), 0u) << name;
+        // The message names the parameter that sets the limit that ran out.
+        const std::string error = j["error"].get<std::string>();
+        const std::string hint = name.rfind("phase", 0) == 0 ? "(fw.phase_timeout_us sets the limit)"
+                                                             : "(fw.stereo_timeout_us sets the limit)";
+        EXPECT_EQ(error.substr(error.size() - std::min(error.size(), hint.size())), hint) << name << ": " << error;
     }
 }
 

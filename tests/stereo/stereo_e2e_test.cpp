@@ -180,6 +180,25 @@ TEST_P(stereo_pairs, the_dedicated_architecture_matches_the_same) {
     EXPECT_EQ(slurp(out / "frame0000" / "matches.csv"), stereo_ref(std::string("--algorithm ") + GetParam()));
 }
 
+// Sensors in QVGA (each 2x2 block of the fitted 640x480 picture averaged): stereo-ref --qvga
+// sees the pictures as they do, where --size 320x240 scales them another way. Both orders of
+// a pair whose sides differ in corners.
+TEST_P(stereo_pairs, qvga_matches_equal_stereo_refs_qvga_in_both_orders) {
+    if (!have("aloeL.jpg")) GTEST_SKIP() << "opencv-doc's aloe pair is not installed";
+    const std::string pics[2] = {(data_dir / "aloeL.jpg").string(), (data_dir / "aloeR.jpg").string()};
+    std::string csvs[2];
+    for (unsigned first = 0; first < 2; ++first) {
+        const std::string &l = pics[first], &r = pics[1 - first];
+        const fs::path out = harris_vp(std::string("qvga_") + GetParam() + std::to_string(first),
+                                       "--save-frames none --set sensor.resolution=qvga --left " + l + " --right " + r +
+                                           " --set stereo.enable=true --set stereo.algorithm=" + GetParam());
+        csvs[first] = slurp(out / "frame0000" / "matches.csv");
+        EXPECT_EQ(csvs[first], stereo_ref(l + " " + r + " --qvga --algorithm " + GetParam())) << "left " << l;
+        if (first == 0) EXPECT_GT(rows_of(csvs[first]).size(), 50u);  // swapped, few disparities are positive
+    }
+    EXPECT_NE(csvs[0], csvs[1]);
+}
+
 INSTANTIATE_TEST_SUITE_P(algorithms, stereo_pairs, ::testing::ValuesIn(algorithms));
 
 // Both frames of a two-frame run are matched (the scene is shown at every frame).
@@ -296,7 +315,7 @@ TEST(stereo_e2e, bad_stereo_parameters_are_one_line_and_exit_2_before_anything_i
     // Two parameters that disagree: both named, and how.
     const auto r = run(HARRIS_VP, "--set stereo.min_disparity=200 --out " + scratch("bad_min_max").string());
     EXPECT_EQ(r.status, 2);
-    EXPECT_EQ(r.err, "harris-vp: stereo.*: invalid stereo parameter: min_disparity 200 is above max_disparity 112\n");
+    EXPECT_EQ(r.err, "harris-vp: stereo.min_disparity=200 is above stereo.max_disparity=112\n");
 }
 
 }  // namespace
@@ -327,7 +346,10 @@ TEST(stereo_e2e, a_matcher_timeout_is_a_firmware_error_naming_the_step) {
     const auto r = run(
         HARRIS_VP, "--save-frames none --set stereo.enable=true --set fw.stereo_timeout_us=1 --out " + out.string());
     EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.err.find("frame 0, stereo matching: timed out after 1 us"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("frame 0, stereo matching: timed out after 1 us waiting for its interrupt "
+                         "(fw.stereo_timeout_us sets the limit)"),
+              std::string::npos)
+        << r.err;
     EXPECT_NE(report(out)["error"].get<std::string>().find("stereo matching"), std::string::npos);
 }
 
