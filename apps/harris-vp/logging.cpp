@@ -12,7 +12,7 @@ namespace {
 using namespace sc_core;
 
 bool debug_level = false;
-std::string first_error;
+std::string first_error, first_error_line;
 // Every warning, shown or not (--quiet, --log-level error): report.json lists them.
 constexpr std::size_t warnings_kept = 20;
 warning_list warnings;
@@ -65,6 +65,9 @@ void handler(const sc_report& r, const sc_actions& actions) {
         ++warnings.count;
         if (warnings.first.size() < warnings_kept) warnings.first.push_back(text_of(r));
     }
+    // The first error while the run goes on is main's to print, with how the run ended, so
+    // that a failed run says so in one line; any other report is printed as it comes.
+    const bool deferred = r.get_severity() == SC_ERROR && sc_is_running() && first_error.empty();
     if (actions & SC_DISPLAY) {
         std::string line = std::string("harris-vp: ") + severity_name(r) + ": ";
         if (debug_level) line += sim_time();
@@ -75,7 +78,10 @@ void handler(const sc_report& r, const sc_actions& actions) {
             if (r.get_process_name() && *r.get_process_name()) line += std::string(", process ") + r.get_process_name();
             line += "]";
         }
-        std::cerr << line << "\n";
+        if (deferred)
+            first_error_line = line;
+        else
+            std::cerr << line << "\n";
     }
     if (r.get_severity() == SC_FATAL || (r.get_severity() == SC_ERROR && !sc_is_running())) {
         std::cerr.flush();
@@ -105,6 +111,8 @@ void install_report_handler(const options& o) {
 }
 
 const std::string& simulation_error() { return first_error; }
+
+const std::string& simulation_error_line() { return first_error_line; }
 
 const warning_list& warnings_raised() { return warnings; }
 

@@ -19,13 +19,16 @@ namespace hvp::app {
 
 // Sets SystemC's report handler, verbosity and actions for the options' level.
 // An error while the simulation runs stops it (sc_stop) and is kept for
-// simulation_error(); one before it runs, and any fatal report, ends the process
-// with exit_failed once its line is printed.
+// simulation_error() (the first is not printed: simulation_error_line()); one before it runs, and any fatal report,
+// ends the process with exit_failed once its line is printed.
 void install_report_handler(const options& o);
 
 // The first SC_ERROR reported while the simulation ran ("" when none): the run
 // failed and harris-vp exits with exit_failed after keeping what it finished.
 const std::string& simulation_error();
+// That error's line as harris-vp prints it ("harris-vp: error: ml501.sensor_left: ..."), not
+// printed by the handler: main prints it, with how many frames the run kept, as one line.
+const std::string& simulation_error_line();
 
 // The warnings reported so far, whether --quiet or --log-level let them be shown: how many,
 // and the first few lines (as harris-vp prints them, without "harris-vp: warning: ").

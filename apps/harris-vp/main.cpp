@@ -263,7 +263,7 @@ int sc_main(int argc, char** argv) {
             failure = cached->get_msg();
         else if (!hvp::app::simulation_error().empty()) {
             failure = hvp::app::simulation_error();
-            failure_printed = true;  // the report handler printed its line
+            failure_printed = true;  // the report handler made its line (simulation_error_line)
         } else if (!board.cpu.finished())
             failure = "the simulation ended before the firmware finished";
         else if (!board.cpu.failure().empty())
@@ -302,9 +302,11 @@ int sc_main(int argc, char** argv) {
         if (failure.empty()) failure = e.what();
     }
     if (!failure.empty()) {
-        std::cerr << "harris-vp: " << (failure_printed ? std::string("stopped") : failure + " (stopped") << " after "
-                  << done << " of " << o.frames << " frame(s); their outputs and report.json are in " << o.out << "/"
-                  << (failure_printed ? "" : ")") << "\n";
+        // One line: what stopped the run (a model's error as the report handler formats it),
+        // then how many frames it kept.
+        const std::string what = failure_printed ? hvp::app::simulation_error_line() : "harris-vp: " + failure;
+        std::cerr << what << " (stopped after " << done << " of " << o.frames
+                  << " frame(s); their outputs and report.json are in " << o.out << "/)\n";
         return hvp::app::exit_failed;
     }
     if (!o.quiet) std::cout << report.table() << "outputs in " << o.out << "/\n";

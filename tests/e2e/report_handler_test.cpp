@@ -40,10 +40,13 @@ struct failing_source : sc_module {
 
 }  // namespace
 
-TEST(report_handler, an_error_during_the_run_is_one_line_and_stops_it_there) {
+// Not printed by the handler: main prints the line with how many frames the run kept.
+TEST(report_handler, an_error_during_the_run_is_kept_as_one_line_and_stops_it_there) {
     failing_source s("sensor");
     const std::string err = run_with(at("warning"));
-    EXPECT_EQ(err, "harris-vp: error: top.sensor: video clip.avi: frame 7 could not be decoded; the sensor stops\n");
+    EXPECT_EQ(err, "");
+    EXPECT_EQ(hvp::app::simulation_error_line(),
+              "harris-vp: error: top.sensor: video clip.avi: frame 7 could not be decoded; the sensor stops");
     EXPECT_EQ(sc_time_stamp(), sc_time(2, SC_US));
     EXPECT_FALSE(s.went_on);
     EXPECT_EQ(hvp::app::simulation_error(),
@@ -52,7 +55,8 @@ TEST(report_handler, an_error_during_the_run_is_one_line_and_stops_it_there) {
 
 TEST(report_handler, errors_are_shown_even_when_quiet) {
     failing_source s("sensor");
-    const std::string err = run_with(at("debug", true));
+    run_with(at("debug", true));
+    const std::string err = hvp::app::simulation_error_line();
     EXPECT_EQ(err.rfind("harris-vp: error: top.sensor: ", 0), 0u) << err;
     EXPECT_EQ(err.find("[", 0), std::string::npos) << err;  // --quiet: not the debug form
 }
@@ -80,10 +84,11 @@ TEST(report_handler, warnings_are_counted_and_kept_even_when_quiet) {
 
 TEST(report_handler, at_debug_the_line_has_the_time_file_and_process) {
     failing_source s("sensor");
-    const std::string err = run_with(at("debug"));
+    run_with(at("debug"));
+    const std::string err = hvp::app::simulation_error_line();
     EXPECT_EQ(err.rfind("harris-vp: error: 0.002000 ms: top.sensor: video clip.avi", 0), 0u) << err;
     EXPECT_NE(err.find("the sensor stops [tests/e2e/report_handler_test.cpp:"), std::string::npos) << err;
-    EXPECT_NE(err.find(", process sensor.run]\n"), std::string::npos) << err;
+    EXPECT_NE(err.find(", process sensor.run]"), std::string::npos) << err;
 }
 
 TEST(report_handler, a_fatal_report_or_an_error_before_the_run_is_one_line_and_status_1) {
