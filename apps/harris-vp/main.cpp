@@ -59,6 +59,12 @@ int sc_main(int argc, char** argv) {
         return hvp::app::exit_usage;
     }
 
+    // FFmpeg (OpenCV's video reader) prints its decoders' complaints itself ("[mpeg4 @ 0x...]
+    // ac-tex damaged"), past --quiet and out of harris-vp's form; they are shown only from
+    // --log-level info on (OpenCV reads OPENCV_FFMPEG_LOGLEVEL when its reader starts; -8 is
+    // AV_LOG_QUIET). A value the user set is left alone.
+    if (o.quiet || (o.log_level != "info" && o.log_level != "debug")) setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0);
+
     // Everything that can be wrong with the input is found before the simulation starts.
     hvp::app::checked_inputs in = hvp::app::preflight(o);
     auto& sources = in.sources;

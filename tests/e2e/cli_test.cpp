@@ -95,6 +95,12 @@ TEST(cli_messages, quiet_prints_nothing_but_errors) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err, "");  // the sensor's warning is not shown
     EXPECT_EQ(r.out, "");  // nor the table
+    // A damaged video: FFmpeg's decoders print their complaints themselves, past --quiet.
+    const fs::path video = scratch("truncated.avi");
+    hvp::testing::write_file(video, slurp(data_dir + "Megamind.avi").substr(0, 300000));
+    const auto v = vp("--quiet --frames 3 --left " + video.string() + " --out " + scratch("quiet_video").string());
+    EXPECT_EQ(v.status, 0) << v.err;
+    EXPECT_EQ(v.err, "");
     // --quiet wins over --log-level.
     const auto d = vp("--quiet --log-level debug --out " + scratch("quiet_debug").string());
     EXPECT_EQ(d.status, 0) << d.err;
