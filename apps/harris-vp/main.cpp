@@ -315,7 +315,15 @@ int sc_main(int argc, char** argv) {
                   << " frame(s); their outputs and report.json are in " << o.out << "/)\n";
         return hvp::app::exit_failed;
     }
-    if (!o.quiet) std::cout << report.table() << "outputs in " << o.out << "/\n";
+    if (!o.quiet) {
+        std::cout << report.table() << "outputs in " << o.out << "/\n" << std::flush;
+        if (!std::cout) {  // > /dev/full, a closed pipe: a script would take the run for a clean one
+            std::cerr << "harris-vp: standard output cannot be written: the table is lost (outputs and report.json are "
+                         "in "
+                      << o.out << "/)\n";
+            return hvp::app::exit_failed;
+        }
+    }
     if (signal) {
         std::cerr << "harris-vp: interrupted after " << done << " of " << o.frames << " frame(s)\n";
         return 128 + signal;

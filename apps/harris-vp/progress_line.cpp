@@ -16,10 +16,10 @@ progress_line::progress_line(bool enabled, uint64_t total_frames, double after_s
 bool progress_line::after_seconds_from_environment(double& seconds, std::string& problem) {
     seconds = 1.0;
     const char* v = std::getenv("HVP_PROGRESS_AFTER_S");
-    if (!v) return true;
+    if (!v || !*v) return true;  // empty is unset, as a shell's VAR= leaves it
     char* end = nullptr;
     const double s = std::strtod(v, &end);
-    if (!*v || *end != 0 || !(s >= 0) || s == HUGE_VAL) {
+    if (*end != 0 || !(s >= 0) || s == HUGE_VAL) {
         problem = std::string("HVP_PROGRESS_AFTER_S=") + v + " is not a number of seconds (0 or more)";
         return false;
     }

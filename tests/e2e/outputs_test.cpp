@@ -382,7 +382,7 @@ TEST(outputs, a_source_failing_mid_run_exits_1_and_keeps_the_frames_done) {
 const std::string vp_line_at_once = "HVP_PROGRESS_AFTER_S=0 " + vp;
 
 TEST(outputs, a_progress_delay_that_is_not_a_number_of_seconds_is_bad_input) {
-    for (const char* bad : {"abc", "-1", "2s", ""}) {
+    for (const char* bad : {"abc", "-1", "2s", " "}) {
         const fs::path out = scratch("bad_delay");
         const auto r = hvp::testing::run_command(std::string("HVP_PROGRESS_AFTER_S='") + bad + "' " + vp +
                                                  " --frames 2 --out " + out.string());
@@ -391,6 +391,27 @@ TEST(outputs, a_progress_delay_that_is_not_a_number_of_seconds_is_bad_input) {
                   std::string("harris-vp: HVP_PROGRESS_AFTER_S=") + bad + " is not a number of seconds (0 or more)\n");
         EXPECT_FALSE(fs::exists(out)) << "nothing is written";
     }
+}
+
+// The table cannot be written (standard output on a full disk): not a clean run.
+TEST(outputs, a_table_that_cannot_be_written_is_a_failed_run) {
+    const fs::path out = scratch("full_stdout");
+    const auto r = hvp::testing::run_command("(" + vp + " --frames 1 --out " + out.string() + " > /dev/full)");
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_EQ(r.err,
+              "harris-vp: standard output cannot be written: the table is lost (outputs and report.json are in " +
+                  out.string() + "/)\n");
+    EXPECT_TRUE(fs::exists(out / "report.json"));
+}
+
+// Empty is unset (VAR= in a script that clears it): the default delay, the run goes on.
+TEST(outputs, an_empty_progress_delay_is_the_default) {
+    const fs::path out = scratch("empty_delay");
+    const auto r =
+        hvp::testing::run_command("HVP_PROGRESS_AFTER_S= " + vp + " --quiet --frames 1 --out " + out.string());
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_TRUE(fs::exists(out / "report.json"));
 }
 
 TEST(outputs, no_progress_line_when_standard_error_is_not_a_terminal) {
