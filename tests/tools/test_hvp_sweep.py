@@ -183,12 +183,23 @@ class SystemAndStereoColumnsTest(unittest.TestCase):
                                      system["latency_ms"]["capture_to_display"]["mean"])
                     fps[r["fw.pipeline"]] = float(r["system_fps"])
                     if settings["stereo.enable"] == "true":
-                        self.assertEqual(float(r["stereo_cycles"]), report["stereo"]["cycles"])
-                        self.assertEqual(float(r["stereo_matches"]), report["stereo"]["matches_found"]["mean"])
+                        st = report["stereo"]
+                        self.assertEqual(float(r["stereo_cycles"]), st["cycles"])
+                        self.assertEqual(float(r["stereo_matches"]), st["matches_found"]["mean"])
+                        self.assertEqual(float(r["stereo_occupancy_active"]), st["occupancy_active"])
+                        # Where the clocks go, each the report's, adding up to the matcher's clocks.
+                        parts = ["busy", "window_fill", "pipeline_drain", "coordinate_reads", "candidate_scan",
+                                 "label_accept", "ddr2_row_wait"]
+                        for b in parts:
+                            self.assertEqual(float(r[f"stereo_{b}"]), st["breakdown"][b], b)
+                        self.assertEqual(sum(float(r[f"stereo_{b}"]) for b in parts), float(r["stereo_cycles"]))
+                        self.assertEqual(float(r["stereo_ddr2_rows_read"]), st["ddr2"]["rows_read"])
+                        self.assertEqual(float(r["stereo_ddr2_bytes_read"]), st["ddr2"]["bytes_read"])
                         self.assertEqual(float(r["processing_fps_with_matching"]),
                                          report["stereo"]["processing_fps_with_matching"])
                     else:
-                        self.assertEqual((r["stereo_cycles"], r["stereo_matches"]), ("", ""))
+                        self.assertEqual((r["stereo_cycles"], r["stereo_matches"], r["stereo_ddr2_row_wait"]),
+                                         ("", "", ""))
             # The modes differ where they should: the pipelined firmware takes every sensor frame.
             self.assertGreater(fps["overlap"], 2.5 * fps["sequential"])
         finally:

@@ -31,8 +31,12 @@ def metric_columns(phases=PHASES, kinds=RESOURCES):
 
 # The whole board over the run (report.json `system`): what the firmware mode sustains.
 SYSTEM = ["system_fps", "frames_dropped", "capture_to_corners_ms", "capture_to_display_ms"]
-# The stereo matcher, when the point runs it (report.json `stereo`; empty otherwise).
-STEREO = ["stereo_cycles", "stereo_ms", "stereo_matches", "processing_fps_with_matching"]
+# The stereo matcher, when the point runs it (report.json `stereo`; empty otherwise): its
+# clocks and where they go (compute- or memory-bound as its lanes grow), its DDR2 rows.
+STEREO_BREAKDOWN = ["busy", "window_fill", "pipeline_drain", "coordinate_reads", "candidate_scan", "label_accept",
+                    "ddr2_row_wait"]
+STEREO = (["stereo_cycles", "stereo_ms", "stereo_occupancy_active"] + [f"stereo_{b}" for b in STEREO_BREAKDOWN] +
+          ["stereo_ddr2_rows_read", "stereo_ddr2_bytes_read", "stereo_matches", "processing_fps_with_matching"])
 
 
 TAIL = ["status", "exit_code", "error", "wall_s", "git_revision"]
@@ -94,6 +98,11 @@ def metrics(report):
     if stereo:
         m["stereo_cycles"] = stereo.get("cycles")
         m["stereo_ms"] = stereo.get("ms")
+        m["stereo_occupancy_active"] = stereo.get("occupancy_active")
+        for b in STEREO_BREAKDOWN:
+            m[f"stereo_{b}"] = stereo.get("breakdown", {}).get(b)
+        m["stereo_ddr2_rows_read"] = stereo.get("ddr2", {}).get("rows_read")
+        m["stereo_ddr2_bytes_read"] = stereo.get("ddr2", {}).get("bytes_read")
         m["stereo_matches"] = stereo.get("matches_found", {}).get("mean")
         m["processing_fps_with_matching"] = stereo.get("processing_fps_with_matching")
     return m
