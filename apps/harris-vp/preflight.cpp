@@ -151,7 +151,25 @@ void check_inputs_against_outputs(const options& o, const nlohmann::ordered_json
     }
 }
 
-}  // namespace
+// Qt, for --window: its own warnings ("This plugin does not support propagateSizeHints()") are
+// outside harris-vp's form and its levels, so they are off unless the user set QT_LOGGING_RULES;
+// and without XDG_RUNTIME_DIR it makes $TMPDIR/runtime-$USER and leaves it behind, so the run
+// gives it a private one, removed when harris-vp exits.
+std::string qt_runtime_dir;
+void remove_qt_runtime_dir() {
+    std::error_code ec;
+    if (!qt_runtime_dir.empty()) fs::remove_all(qt_runtime_dir, ec);
+}
+void quiet_qt() {
+    setenv("QT_LOGGING_RULES", "*.debug=false;*.info=false;*.warning=false", 0);
+    if (const char* d = std::getenv("XDG_RUNTIME_DIR"); d && *d) return;
+    const char* tmp = std::getenv("TMPDIR");
+    std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/harris-vp-qt-XXXXXX";
+    if (!mkdtemp(pattern.data())) return;  // Qt makes its own, as without harris-vp
+    qt_runtime_dir = pattern;
+    std::atexit(remove_qt_runtime_dir);
+    setenv("XDG_RUNTIME_DIR", qt_runtime_dir.c_str(), 1);
+}
 
 // --window: OpenCV's highgui (loaded only for it, imaging/opencv_io.h) on Qt, which aborts
 // the process when it cannot reach the display. So a child process shows a window first: if
@@ -169,6 +187,7 @@ void check_window() {
     } catch (const std::exception& e) {
         usage_error(std::string("--window: ") + e.what());
     }
+    quiet_qt();
     std::fflush(nullptr);
     const pid_t child = fork();
     if (child == 0) {
@@ -187,6 +206,8 @@ void check_window() {
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
         usage_error("--window: cannot open a window on " + where + " (Qt cannot reach it)");
 }
+
+}  // namespace
 
 checked_inputs preflight(const options& o) {
     if (o.window) check_window();

@@ -243,11 +243,17 @@ TEST(e2e, bad_input_gives_one_line_and_status_2) {
 
 TEST(e2e, window_shows_through_the_opencv_module_or_says_why_not) {
     // Qt's offscreen platform: a window with no display, through the dlopen()ed highgui.
-    const fs::path shown = scratch("window_offscreen");
+    // Without XDG_RUNTIME_DIR, Qt makes $TMPDIR/runtime-$USER: harris-vp gives it one of its
+    // own and removes it; and Qt's warnings stay out of a quiet run.
+    const fs::path shown = scratch("window_offscreen"), tmp = scratch("window_tmp");
+    fs::create_directories(tmp);
     const auto ok =
-        run("QT_QPA_PLATFORM=offscreen " + std::string(HARRIS_VP), "--window --quiet --out " + shown.string());
+        run("env -u XDG_RUNTIME_DIR TMPDIR=" + tmp.string() + " QT_QPA_PLATFORM=offscreen " + std::string(HARRIS_VP),
+            "--window --quiet --out " + shown.string());
     EXPECT_EQ(ok.status, 0) << ok.err;
+    EXPECT_EQ(ok.err, "");
     EXPECT_TRUE(fs::exists(shown / "frame0000/left.png"));
+    EXPECT_TRUE(fs::is_empty(tmp)) << "left in TMPDIR: " << fs::directory_iterator(tmp)->path();
     // No display at all: one line, status 2, before the run (Qt would abort at the first frame).
     const auto none = run("env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM " + std::string(HARRIS_VP),
                           "--window --out " + scratch("window_none").string());
