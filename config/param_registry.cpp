@@ -65,11 +65,14 @@ nlohmann::json checked(const param_def& d, const nlohmann::json& v, const std::s
             throw param_error(at + " is not a whole number in " + range_text(d));
         const uint64_t n = v.get<uint64_t>();
         if (d.step > 1 && (double(n) < d.lo || double(n) > d.hi || (n - uint64_t(d.lo)) % d.step)) {
-            // "256,512..4096" says the step; "(a multiple of 256)" says it in words.
+            // "256,512..4096" says the step; "(a multiple of 256)" says it in words, for a value in
+            // the range that is off the step (one outside is no multiple's fault).
             const bool listed = range_text(d).find(',') == std::string::npos;
+            const bool in_range = double(n) >= d.lo && double(n) <= d.hi;
             const bool multiples = uint64_t(d.lo) % d.step == 0;
-            throw param_error(at + " is not one of " + range_text(d) +
-                              (listed || !multiples ? "" : " (a multiple of " + std::to_string(d.step) + ")"));
+            throw param_error(
+                at + " is not one of " + range_text(d) +
+                (listed || !multiples || !in_range ? "" : " (a multiple of " + std::to_string(d.step) + ")"));
         }
         if (double(n) < d.lo || double(n) > d.hi) throw param_error(at + " is outside " + range_text(d));
         return n;

@@ -29,6 +29,8 @@ bool picture_name(const fs::path& p) {
     return false;
 }
 
+}  // namespace
+
 // The files the spec reads, in the order imaging/frame_sources.cpp reads them.
 std::vector<std::string> files_of(const std::string& spec, uint64_t frames) {
     std::vector<std::string> files;
@@ -51,8 +53,6 @@ std::vector<std::string> files_of(const std::string& spec, uint64_t frames) {
     if (files.size() > frames) files.resize(frames);
     return files;
 }
-
-}  // namespace
 
 uint64_t fnv1a64_file(const std::string& path, uint64_t h) {
     std::ifstream f(path, std::ios::binary);

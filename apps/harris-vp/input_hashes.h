@@ -8,8 +8,14 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace hvp::app {
+
+// The files an input spec reads, in the order its source reads them: a folder's pictures in
+// name order (regular files only), a numbered sequence's first `frames`, a file. The built-in
+// scene's name is no file: callers tell it apart first. Reads no file.
+std::vector<std::string> files_of(const std::string& spec, uint64_t frames);
 
 // FNV-1a, 64 bits, of a file's bytes (the offset basis for an empty file); throws
 // std::runtime_error when the file cannot be read.

@@ -68,6 +68,8 @@ void handler(const sc_report& r, const sc_actions& actions) {
     // The first error while the run goes on is main's to print, with how the run ended, so
     // that a failed run says so in one line; any other report is printed as it comes.
     const bool deferred = r.get_severity() == SC_ERROR && sc_is_running() && first_error.empty();
+    // A fatal report ends the process here, before main: the kept first error goes first.
+    if (r.get_severity() == SC_FATAL && !first_error_line.empty()) std::cerr << first_error_line << "\n";
     if (actions & SC_DISPLAY) {
         std::string line = std::string("harris-vp: ") + severity_name(r) + ": ";
         if (debug_level) line += sim_time();

@@ -238,6 +238,12 @@ int sc_main(int argc, char** argv) {
     } catch (const std::exception& e) {
         failure = e.what();
     }
+    // A model's error is the first cause, whatever followed it (a throw, a stop signal, an
+    // output that did not finish): its line is printed below, once (the handler kept it).
+    if (!hvp::app::simulation_error().empty()) {
+        failure = hvp::app::simulation_error();
+        failure_printed = true;
+    }
     // The refreshes of the run's idle end, after the last transfer, into the totals and the
     // recording: those due by the last memory clock at or before the run's end.
     {
@@ -267,10 +273,7 @@ int sc_main(int argc, char** argv) {
         const sc_report* cached = sc_report_handler::get_cached_report();
         if (cached && cached->get_severity() >= SC_ERROR)
             failure = cached->get_msg();
-        else if (!hvp::app::simulation_error().empty()) {
-            failure = hvp::app::simulation_error();
-            failure_printed = true;  // the report handler made its line (simulation_error_line)
-        } else if (!board.cpu.finished())
+        else if (!board.cpu.finished())
             failure = "the simulation ended before the firmware finished";
         else if (!board.cpu.failure().empty())
             failure = "firmware: " + board.cpu.failure() + hvp::app::timeout_hint(board.cpu.failure());
@@ -310,7 +313,8 @@ int sc_main(int argc, char** argv) {
     if (!failure.empty()) {
         // One line: what stopped the run (a model's error as the report handler formats it),
         // then how many frames it kept.
-        const std::string what = failure_printed ? hvp::app::simulation_error_line() : "harris-vp: " + failure;
+        const std::string& kept = hvp::app::simulation_error_line();
+        const std::string what = failure_printed && !kept.empty() ? kept : "harris-vp: " + failure;
         std::cerr << what << " (stopped after " << done << " of " << o.frames
                   << " frame(s); their outputs and report.json are in " << o.out << "/)\n";
         return hvp::app::exit_failed;

@@ -5,6 +5,7 @@
 #include "imaging/opencv_io.h"
 #include "imaging/rgb555.h"
 
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -112,19 +113,55 @@ void check_output_files(const options& o) {
     const auto st = fs::status(o.record, ec);
     if (!o.record.empty() && fs::exists(st) && !fs::is_regular_file(st))
         usage_error("--record " + o.record + ": is not a regular file (the recording is a new database made there)");
-    // An existing recording is removed first: that needs its folder, not only the file, writable.
-    if (!o.record.empty() && fs::exists(st) && !imaging::can_create_in(resolved(o.record).parent_path().string()))
+    // An existing recording is removed first: that needs its folder, not only the file, writable
+    // (the folder the name is in: a link is removed, not what it points to).
+    if (!o.record.empty() && fs::exists(fs::symlink_status(o.record, ec)) &&
+        !imaging::can_create_in(fs::absolute(o.record).parent_path().string()))
         usage_error("--record " + o.record + ": its folder cannot be written (the recording replaces the file)");
 }
 
+bool is_scene(const std::string& spec) { return spec == "scene" || spec.rfind("scene:", 0) == 0; }
+
 // An input harris-vp reads more than once (checked, decoded, hashed) must be a file: a pipe
-// would give each reader another part of the stream, a FIFO with no writer would hang.
-void check_regular_input(const std::string& opt, const std::string& spec) {
+// would give each reader another part of the stream, a FIFO with no writer would hang. Each
+// file the input uses (a folder's, a numbered sequence's) is looked at, before any is opened.
+void check_regular_input(const std::string& opt, const std::string& spec, uint64_t frames) {
+    if (is_scene(spec)) return;
     std::error_code ec;
-    const auto st = fs::status(spec, ec);
-    if (!ec && fs::exists(st) && !fs::is_directory(st) && !fs::is_regular_file(st))
-        usage_error(opt + spec +
-                    ": is not a regular file (a pipe or a device; harris-vp reads its inputs more than once)");
+    for (const std::string& file : files_of(spec, frames)) {
+        const auto st = fs::status(file, ec);
+        if (!ec && fs::exists(st) && !fs::is_directory(st) && !fs::is_regular_file(st))
+            usage_error(opt + file +
+                        ": is not a regular file (a pipe or a device; harris-vp reads its inputs more than once)");
+    }
+}
+
+// Would the run remove or write `p`? The files an earlier run's manifest in --out lists are
+// removed when the run starts, and these names are written by it (frameNNNN/...). Anything
+// else in --out (a --force folder's own files) is left alone.
+bool removed_or_written(const fs::path& out, const fs::path& p) {
+    const fs::path rel = p.lexically_relative(out);
+    if (rel.empty() || *rel.begin() == "..") return false;
+    std::ifstream manifest(out / output_manifest);
+    for (std::string line; std::getline(manifest, line);)
+        if (fs::path(line).lexically_normal() == rel) return true;
+    const std::string first = rel.begin()->string();
+    if (first == "report.json" || first == "report.json.tmp" || first == output_manifest) return true;
+    const bool frame_folder = first.size() > 5 && first.rfind("frame", 0) == 0 &&
+                              first.find_first_not_of("0123456789", 5) == std::string::npos;
+    if (!frame_folder || std::distance(rel.begin(), rel.end()) != 2) return false;
+    const std::string name = std::next(rel.begin())->string();
+    for (const char* written : {"left.png", "right.png", "corners_left.csv", "corners_right.csv", "matches.csv"})
+        if (name == written || name == std::string(written) + ".tmp") return true;
+    return false;
+}
+
+// The same file: the same path once resolved, or (both existing) the same file by another
+// name, a hard link.
+bool same_file(const std::string& a, const fs::path& resolved_a, const std::string& b, const fs::path& resolved_b) {
+    if (resolved_a == resolved_b) return true;
+    std::error_code ec;
+    return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
 }
 
 // Every file an input uses, against what the run removes or writes: an earlier run's outputs
@@ -140,11 +177,11 @@ void check_inputs_against_outputs(const options& o, const nlohmann::ordered_json
             const std::string path = f.at("path").get<std::string>();
             const fs::path p = resolved(path);
             const std::string opt = std::string("--") + side + " " + path;
-            if (is_run_output(out, p))
-                usage_error(opt + ": is an earlier run's output in --out " + o.out +
-                            ", which this run removes first (copy it elsewhere)");
+            if (removed_or_written(out, p))
+                usage_error(opt + ": is one of the outputs in --out " + o.out +
+                            ", which this run removes or writes (copy it elsewhere)");
             for (const auto& [option, file] : outputs)
-                if (!file->empty() && resolved(*file) == p)
+                if (!file->empty() && same_file(*file, resolved(*file), path, p))
                     usage_error(std::string(option) + " " + *file + ": is the --" + side +
                                 " input, which the run would overwrite");
         }
@@ -189,20 +226,40 @@ void check_window() {
     }
     quiet_qt();
     std::fflush(nullptr);
+    // The parent times the child out itself (an alarm the child inherits may be ignored), and
+    // reaps it even when SIGCHLD was set to be ignored (then waitpid could not see it).
+    struct sigaction child_default {
+    }, before{};
+    child_default.sa_handler = SIG_DFL;
+    sigaction(SIGCHLD, &child_default, &before);
     const pid_t child = fork();
     if (child == 0) {
         const int null = open("/dev/null", O_WRONLY);
         if (null >= 0) dup2(null, 2), dup2(null, 1);  // Qt's messages are the parent's to sum up
-        alarm(10);
         imaging::opencv().show("harris-vp: checking the display", cv::Mat(8, 8, CV_8UC3, cv::Scalar(0, 0, 0)));
         _exit(0);
     }
     int status = 0;
-    if (child < 0 || waitpid(child, &status, 0) != child) return;  // cannot tell: the run will
+    bool answered = child < 0;  // no child: nothing to wait for (the run will tell)
+    for (int waited_ms = 0; !answered && waited_ms < 10000; waited_ms += 10) {
+        const pid_t r = waitpid(child, &status, WNOHANG);
+        if (r == child)
+            answered = true;
+        else if (r < 0 && errno != EINTR)
+            break;
+        else
+            usleep(10000);
+    }
+    if (child > 0 && !answered) {
+        kill(child, SIGKILL);
+        while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+        }
+    }
+    sigaction(SIGCHLD, &before, nullptr);
+    if (child < 0) return;
     const char* display = std::getenv("WAYLAND_DISPLAY") ? "WAYLAND_DISPLAY" : "DISPLAY";
     const std::string where = std::getenv(display) ? std::string(display) + "=" + std::getenv(display) : "the display";
-    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM)
-        usage_error("--window: no answer from " + where + " within 10 s");
+    if (!answered) usage_error("--window: no answer from " + where + " within 10 s");
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
         usage_error("--window: cannot open a window on " + where + " (Qt cannot reach it)");
 }
@@ -216,7 +273,7 @@ checked_inputs preflight(const options& o) {
     const std::string* specs[2] = {&o.left, &o.right};
     for (int i = 0; i < 2; ++i) {
         const std::string opt = i ? "--right: " : "--left: ";
-        check_regular_input(opt, *specs[i]);
+        check_regular_input(opt, *specs[i], o.frames);
         try {
             sources[i] = hvp::open_frame_source(*specs[i]);
         } catch (const std::exception& e) {

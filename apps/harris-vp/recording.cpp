@@ -325,6 +325,7 @@ run_recording::run_recording(const std::string& path, hvp::ml501_board& board, u
                              const run_facts& facts) {
     std::error_code ec;
     std::filesystem::remove(path, ec);  // a new database, not rows added to an old one
+    if (ec) throw std::runtime_error(path + ": the old file cannot be removed (" + ec.message() + ")");
     s_ = std::make_unique<state>(path, board, window_ps);
     s_->db.exec("BEGIN");
     write_facts(s_->db, board, window_ps, facts, s_->clock_ps, s_->tck_ps);

@@ -31,22 +31,22 @@ constexpr int exit_usage = 2;
     std::exit(exit_usage);
 }
 
-// The whole text as a decimal integer in lo..hi, else a one-line failure naming the option.
-// (The range keeps a value from wrapping in the int it is stored in before it is checked.)
-long long to_integer(const std::string& option, const std::string& text, long long lo, long long hi) {
-    std::size_t used = 0;
+// The whole text as a decimal integer in lo..hi, else a one-line failure naming the option and
+// what it takes (`allowed`, from its help). The range keeps a value from wrapping in the int it
+// is stored in before its own check.
+long long to_integer(const std::string& option, const std::string& text, long long lo, long long hi,
+                     const std::string& allowed) {
+    const std::size_t digits_from = !text.empty() && (text[0] == '-' || text[0] == '+') ? 1 : 0;
+    if (text.size() == digits_from || text.find_first_not_of("0123456789", digits_from) != std::string::npos)
+        fail("--" + option + " '" + text + "' is not an integer");
     long long v = 0;
     bool range = false;
     try {
-        v = std::stoll(text, &used);
+        v = std::stoll(text);
     } catch (const std::out_of_range&) {
         range = true;
-    } catch (const std::exception&) {
-        used = 0;
     }
-    if (!range && (text.empty() || used != text.size())) fail("--" + option + " '" + text + "' is not an integer");
-    if (range || v < lo || v > hi)
-        fail("--" + option + " " + text + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
+    if (range || v < lo || v > hi) fail("--" + option + " " + text + " is out of range (" + allowed + ")");
     return v;
 }
 
@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
         long long lo = -1000000000LL, hi = 1000000000LL;  // what the field holds; its own check follows
     };
     const std::vector<int_option> ints = {
-        {"threshold", "Harris CM threshold, 0..4294967295 (as harris-vp's --threshold)",
+        {"threshold", "Harris CM threshold, 0..4294967295, as harris-vp's --threshold",
          [&](long long v) { hp.threshold = v; }, hp.threshold, 0, 4294967295LL},
         {"window", "cost window side, odd, 3..15", [&](long long v) { p.window = int(v); }, p.window},
         {"min-disparity", "pixels, 0..255", [&](long long v) { p.min_disparity = int(v); }, p.min_disparity},
@@ -177,7 +177,7 @@ int main(int argc, char** argv) {
     // Every value first, then the checks: a check between two options (min <= max disparity)
     // must see both as given, whatever their order on the command line.
     for (std::size_t i = 0; i < ints.size(); ++i)
-        ints[i].set(to_integer(ints[i].name, int_text[i], ints[i].lo, ints[i].hi));
+        ints[i].set(to_integer(ints[i].name, int_text[i], ints[i].lo, ints[i].hi, ints[i].help));
     try {
         p.validate();
         rig.validate();

@@ -202,9 +202,10 @@ TEST(param_registry, a_stepped_integer_takes_its_steps_only) {
     };
     EXPECT_EQ(refusal("accel.buffer_bits", "300"),
               "accel.buffer_bits=300 is not one of 256,512..4096 (a multiple of 256)");
-    EXPECT_EQ(refusal("accel.buffer_bits", "0"), "accel.buffer_bits=0 is not one of 256,512..4096 (a multiple of 256)");
-    EXPECT_EQ(refusal("accel.buffer_bits", "4352"),
-              "accel.buffer_bits=4352 is not one of 256,512..4096 (a multiple of 256)");
+    // Outside the range: no multiple's fault, so no hint.
+    EXPECT_EQ(refusal("accel.buffer_bits", "0"), "accel.buffer_bits=0 is not one of 256,512..4096");
+    EXPECT_EQ(refusal("accel.buffer_bits", "4352"), "accel.buffer_bits=4352 is not one of 256,512..4096");
+    EXPECT_EQ(refusal("accel.buffer_bits", "8192"), "accel.buffer_bits=8192 is not one of 256,512..4096");
     EXPECT_EQ(refusal("mig.burst", "6"), "mig.burst=6 is not one of 4|8");
     EXPECT_EQ(refusal("mig.burst", "12"), "mig.burst=12 is not one of 4|8");
     EXPECT_EQ(refusal("stereo.side", "4"), "stereo.side=4 is not one of 3,5..15");

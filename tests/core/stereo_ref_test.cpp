@@ -173,9 +173,13 @@ TEST(stereo_ref, bad_input_gives_one_line_status_2_and_writes_nothing) {
         {pics + "--max-disparity 300", "--max-disparity"},
         {pics + "--min-disparity 50 --max-disparity 40", "--min-disparity 50: "},
         {pics + "--max-disparity 40 --min-disparity 50", "--min-disparity 50: "},
-        {pics + "--threshold 4294967296", "--threshold 4294967296 is outside 0..4294967295"},
-        {pics + "--window 4294967299", "--window 4294967299 is outside"},  // would wrap to 3 in an int
-        {pics + "--radius 99999999999999999999", "--radius 99999999999999999999 is outside"},
+        {pics + "--threshold 4294967296",
+         "--threshold 4294967296 is out of range (Harris CM threshold, 0..4294967295, as harris-vp's --threshold)"},
+        {pics + "--window 4294967299",
+         "--window 4294967299 is out of range (cost window side, odd, 3..15)"},  // an int: 3
+        {pics + "--radius 99999999999999999999",
+         "--radius 99999999999999999999 is out of range (relaxation: neighbourhood half side in pixels, 1..63)"},
+        {pics + "--radius 99999999999999999999x", "--radius '99999999999999999999x' is not an integer"},
         {pics + "--uniqueness 0", "--uniqueness"},
         {pics + "--uniqueness 1.5", "--uniqueness"},
         {pics + "--lr-tolerance -2", "--lr-tolerance"},

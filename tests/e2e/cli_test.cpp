@@ -347,13 +347,22 @@ TEST(cli_refuses, inputs_the_run_would_remove_or_overwrite_or_cannot_read_twice)
     fs::copy_file(data_dir + "left01.jpg", picture);
     const std::string fifo = (dir / "a_pipe").string();
     ASSERT_EQ(hvp::testing::run_command("mkfifo " + fifo).status, 0);
+    const std::string sequence_fifo = (dir / "seq001.png").string();  // the first file of seq%03d.png
+    ASSERT_EQ(hvp::testing::run_command("mkfifo " + sequence_fifo).status, 0);
+    const std::string hard_link = (dir / "hard.json").string();  // the input by another name
+    fs::create_hard_link(picture, hard_link);
     const refusal cases[] = {
-        {"--left " + shown, "--left " + shown + ": is an earlier run's output in --out " + o +
-                                ", which this run removes first (copy it "
+        {"--left " + (dir / "seq%03d.png").string() + " --frames 1",
+         "--left: " + sequence_fifo +
+             ": is not a regular file (a pipe or a device; harris-vp reads its inputs more than once)"},
+        {"--left " + picture + " --timeline " + hard_link,
+         "--timeline " + hard_link + ": is the --left input, which the run would overwrite"},
+        {"--left " + shown, "--left " + shown + ": is one of the outputs in --out " + o +
+                                ", which this run removes or writes (copy it "
                                 "elsewhere)"},
         {"--right " + o + "/frame0000 --frames 1",  // a folder of the earlier run's pictures
-         "--right " + o + "/frame0000/left.png: is an earlier run's output in --out " + o +
-             ", which this run removes first (copy it elsewhere)"},
+         "--right " + o + "/frame0000/left.png: is one of the outputs in --out " + o +
+             ", which this run removes or writes (copy it elsewhere)"},
         {"--left " + picture + " --record " + picture,
          "--record " + picture + ": is the --left input, which the run would overwrite"},
         {"--right " + picture + " --timeline " + (dir / "." / "in.jpg").string(),
@@ -368,6 +377,17 @@ TEST(cli_refuses, inputs_the_run_would_remove_or_overwrite_or_cannot_read_twice)
         EXPECT_EQ(listing(), before) << c.args << ": the earlier run's outputs changed";
     }
     EXPECT_EQ(slurp(picture), slurp(data_dir + "left01.jpg")) << "the input was overwritten";
+    // A folder of someone's own data, written into with --force: its files are neither removed
+    // (no manifest lists them) nor written (no name the run writes), so one is an input.
+    const fs::path data = scratch("inputs_own_data");
+    fs::create_directories(data / "frame0001");
+    fs::copy_file(picture, data / "frame0001" / "cam0.jpg");
+    hvp::testing::write_file(data / "notes.txt", "mine\n");
+    const auto own = vp("--quiet --frames 1 --force --left " + (data / "frame0001" / "cam0.jpg").string() + " --out " +
+                        data.string());
+    EXPECT_EQ(own.status, 0) << own.err;
+    EXPECT_EQ(slurp(data / "frame0001" / "cam0.jpg"), slurp(data_dir + "left01.jpg"));
+    EXPECT_TRUE(fs::exists(data / "notes.txt"));
 }
 
 // A file name that is not UTF-8 (Latin-1 "cafe" with an acute e, legal on Linux): the run

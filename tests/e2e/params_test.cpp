@@ -281,10 +281,8 @@ TEST(params, every_refusal_is_exit_2_and_one_line_before_anything_runs) {
         // Stepped integers: every value that is not a step from the lowest, in range or not.
         {"--set accel.data_buffer_bits=300",
          "--set accel.data_buffer_bits=300 is not one of 256,512..4096 (a multiple of 256)"},
-        {"--set accel.data_buffer_bits=128",
-         "--set accel.data_buffer_bits=128 is not one of 256,512..4096 (a multiple of 256)"},
-        {"--set accel.data_buffer_bits=4352",
-         "--set accel.data_buffer_bits=4352 is not one of 256,512..4096 (a multiple of 256)"},
+        {"--set accel.data_buffer_bits=128", "--set accel.data_buffer_bits=128 is not one of 256,512..4096"},
+        {"--set accel.data_buffer_bits=4352", "--set accel.data_buffer_bits=4352 is not one of 256,512..4096"},
         {"--set mig.burst_length=6", "--set mig.burst_length=6 is not one of 4|8"},
         {"--set mig.burst_length=12", "--set mig.burst_length=12 is not one of 4|8"},
         {"--set stereo.window=4", "--set stereo.window=4 is not one of 3,5..15"},

@@ -53,7 +53,9 @@ TEST(report_handler, an_error_during_the_run_is_kept_as_one_line_and_stops_it_th
               "top.sensor: video clip.avi: frame 7 could not be decoded; the sensor stops");
 }
 
-TEST(report_handler, errors_are_shown_even_when_quiet) {
+// main prints the kept line (with the frames the run kept) whatever the level: it must be in
+// harris-vp's plain form when quiet, not the debug one.
+TEST(report_handler, the_kept_error_line_is_in_the_plain_form_when_quiet) {
     failing_source s("sensor");
     run_with(at("debug", true));
     const std::string err = hvp::app::simulation_error_line();
