@@ -348,8 +348,12 @@ std::string timeout_hint(const std::string& failure) {
 
 std::string stereo_problem(const config::settings& s) {
     // The one check between two parameters, in their names (the rest are each one's range).
+    // Each with where it was given, since one of the two may be a default or come from a file.
     if (const uint64_t lo = s.integer("stereo.min_disparity"), hi = s.integer("stereo.max_disparity"); lo > hi)
-        return "stereo.min_disparity=" + std::to_string(lo) + " is above stereo.max_disparity=" + std::to_string(hi);
+        return "stereo.min_disparity=" + std::to_string(lo) + " (" +
+               config::origin_name(s.origin_of("stereo.min_disparity")) +
+               ") is above stereo.max_disparity=" + std::to_string(hi) + " (" +
+               config::origin_name(s.origin_of("stereo.max_disparity")) + ")";
     try {
         stereo_params(s).validate();
         stereo_rig(s).validate();

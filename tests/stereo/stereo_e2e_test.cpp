@@ -315,7 +315,8 @@ TEST(stereo_e2e, bad_stereo_parameters_are_one_line_and_exit_2_before_anything_i
     // Two parameters that disagree: both named, and how.
     const auto r = run(HARRIS_VP, "--set stereo.min_disparity=200 --out " + scratch("bad_min_max").string());
     EXPECT_EQ(r.status, 2);
-    EXPECT_EQ(r.err, "harris-vp: stereo.min_disparity=200 is above stereo.max_disparity=112\n");
+    EXPECT_EQ(r.err,
+              "harris-vp: stereo.min_disparity=200 (command line) is above stereo.max_disparity=112 (default)\n");
 }
 
 }  // namespace
