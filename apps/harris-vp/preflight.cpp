@@ -75,21 +75,37 @@ fs::path resolved(const std::string& path) {
     return ec ? fs::absolute(path).lexically_normal() : p;
 }
 
-// Is `p` the run's own output in the --out folder, or an earlier run's listed there? Those
-// files are removed when the run starts and written by it: another output there would be
-// lost, or destroy them.
-bool is_run_output(const fs::path& out, const fs::path& p) {
+// `p` relative to the --out folder `out`; empty when it lies outside.
+fs::path inside(const fs::path& out, const fs::path& p) {
     const fs::path rel = p.lexically_relative(out);
-    if (rel.empty() || *rel.begin() == "..") return false;
-    const std::string first = rel.begin()->string();
-    if (first == "report.json" || first == "report.json.tmp" || first == output_manifest) return true;
-    if (first.size() > 5 && first.rfind("frame", 0) == 0 &&
-        first.find_first_not_of("0123456789", 5) == std::string::npos)
-        return true;  // frameNNNN/...
+    return rel.empty() || *rel.begin() == ".." ? fs::path() : rel;
+}
+
+// The run's own files at the top of --out, and its per-frame folders (frameNNNN).
+bool is_top_level_output(const std::string& name) {
+    return name == "report.json" || name == "report.json.tmp" || name == output_manifest;
+}
+bool is_frame_folder(const std::string& name) {
+    return name.size() > 5 && name.rfind("frame", 0) == 0 &&
+           name.find_first_not_of("0123456789", 5) == std::string::npos;
+}
+
+// Is `rel` one of the files an earlier run's manifest in `out` lists (removed when the run starts)?
+bool listed_in_manifest(const fs::path& out, const fs::path& rel) {
     std::ifstream manifest(out / output_manifest);
     for (std::string line; std::getline(manifest, line);)
         if (fs::path(line).lexically_normal() == rel) return true;
     return false;
+}
+
+// Is `p` the run's own output in the --out folder, or an earlier run's listed there? Those
+// files are removed when the run starts and written by it: another output there would be
+// lost, or destroy them.
+bool is_run_output(const fs::path& out, const fs::path& p) {
+    const fs::path rel = inside(out, p);
+    if (rel.empty()) return false;
+    const std::string first = rel.begin()->string();
+    return is_top_level_output(first) || is_frame_folder(first) || listed_in_manifest(out, rel);
 }
 
 // The files --trace, --timeline and --record name: none is another's, nor one of the run's
@@ -140,16 +156,10 @@ void check_regular_input(const std::string& opt, const std::string& spec, uint64
 // removed when the run starts, and these names are written by it (frameNNNN/...). Anything
 // else in --out (a --force folder's own files) is left alone.
 bool removed_or_written(const fs::path& out, const fs::path& p) {
-    const fs::path rel = p.lexically_relative(out);
-    if (rel.empty() || *rel.begin() == "..") return false;
-    std::ifstream manifest(out / output_manifest);
-    for (std::string line; std::getline(manifest, line);)
-        if (fs::path(line).lexically_normal() == rel) return true;
-    const std::string first = rel.begin()->string();
-    if (first == "report.json" || first == "report.json.tmp" || first == output_manifest) return true;
-    const bool frame_folder = first.size() > 5 && first.rfind("frame", 0) == 0 &&
-                              first.find_first_not_of("0123456789", 5) == std::string::npos;
-    if (!frame_folder || std::distance(rel.begin(), rel.end()) != 2) return false;
+    const fs::path rel = inside(out, p);
+    if (rel.empty()) return false;
+    if (listed_in_manifest(out, rel) || is_top_level_output(rel.begin()->string())) return true;
+    if (!is_frame_folder(rel.begin()->string()) || std::distance(rel.begin(), rel.end()) != 2) return false;
     const std::string name = std::next(rel.begin())->string();
     for (const char* written : {"left.png", "right.png", "corners_left.csv", "corners_right.csv", "matches.csv"})
         if (name == written || name == std::string(written) + ".tmp") return true;
