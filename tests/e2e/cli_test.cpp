@@ -166,6 +166,19 @@ void expect_refused(const refusal& c, const fs::path& out) {
     EXPECT_FALSE(fs::exists(out)) << c.args << ": " << out << " was created";
 }
 
+// What an --out folder holds, with its CSVs' contents: a refusal must leave it as it was.
+std::string out_listing(const std::string& out) {
+    return hvp::testing::run_command("cd " + out + " && find . -type f | sort && cat */*.csv").out;
+}
+
+// A refusal into an --out that holds an earlier run: the line, status 2, that run's files kept.
+void expect_refused_keeping(const refusal& c, const std::string& out, const std::string& before) {
+    const auto r = vp(c.args + " --out " + out);
+    EXPECT_EQ(r.status, 2) << c.args << ": " << r.err;
+    EXPECT_EQ(r.err, "harris-vp: " + c.message + "\n") << c.args;
+    EXPECT_EQ(out_listing(out), before) << c.args << ": the earlier run's outputs changed";
+}
+
 TEST(cli_refuses, options_that_are_wrong_echoing_them_as_written) {
     const fs::path out = scratch("refused_options");
     const refusal cases[] = {
@@ -295,7 +308,7 @@ TEST(cli_refuses, output_files_that_collide_with_each_other_or_with_the_run_s_ou
     const fs::path out = scratch("collide_out"), dir = scratch("collide_files");
     fs::create_directories(dir);
     ASSERT_EQ(vp("--quiet --frames 1 --out " + out.string()).status, 0);
-    const auto before = hvp::testing::run_command("cd " + out.string() + " && find . -type f | sort && cat */*.csv");
+    const std::string before = out_listing(out.string());
     const std::string same = (dir / "same.vcd").string(), o = out.string();
     const std::string fifo = (dir / "a_pipe").string();
     ASSERT_EQ(hvp::testing::run_command("mkfifo " + fifo).status, 0);
@@ -312,13 +325,7 @@ TEST(cli_refuses, output_files_that_collide_with_each_other_or_with_the_run_s_ou
         {"--record " + fifo,
          "--record " + fifo + ": is not a regular file (the recording is a new database made there)"},
     };
-    for (const auto& c : cases) {
-        const auto r = vp(c.args + " --out " + o);
-        EXPECT_EQ(r.status, 2) << c.args << ": " << r.err;
-        EXPECT_EQ(r.err, "harris-vp: " + c.message + "\n") << c.args;
-        EXPECT_EQ(hvp::testing::run_command("cd " + o + " && find . -type f | sort && cat */*.csv").out, before.out)
-            << c.args << ": the earlier run's outputs changed";
-    }
+    for (const auto& c : cases) expect_refused_keeping(c, o, before);
     EXPECT_FALSE(fs::exists(dir / "same.vcd"));
     EXPECT_FALSE(fs::exists(dir / "t.json"));
     // A file of its own in --out is fine, and stays through a rerun.
@@ -338,10 +345,7 @@ TEST(cli_refuses, inputs_the_run_would_remove_or_overwrite_or_cannot_read_twice)
     const fs::path out = scratch("inputs_out"), dir = scratch("inputs_files");
     fs::create_directories(dir);
     ASSERT_EQ(vp("--quiet --frames 1 --out " + out.string()).status, 0);
-    const auto listing = [&] {
-        return hvp::testing::run_command("cd " + out.string() + " && find . -type f | sort && cat */*.csv").out;
-    };
-    const std::string before = listing(), o = out.string();
+    const std::string o = out.string(), before = out_listing(o);
     const std::string shown = o + "/frame0000/left.png";
     const std::string picture = (dir / "in.jpg").string();
     fs::copy_file(data_dir + "left01.jpg", picture);
@@ -370,12 +374,7 @@ TEST(cli_refuses, inputs_the_run_would_remove_or_overwrite_or_cannot_read_twice)
         {"--left " + fifo,
          "--left: " + fifo + ": is not a regular file (a pipe or a device; harris-vp reads its inputs more than once)"},
     };
-    for (const auto& c : cases) {
-        const auto r = vp(c.args + " --out " + o);
-        EXPECT_EQ(r.status, 2) << c.args << ": " << r.err;
-        EXPECT_EQ(r.err, "harris-vp: " + c.message + "\n") << c.args;
-        EXPECT_EQ(listing(), before) << c.args << ": the earlier run's outputs changed";
-    }
+    for (const auto& c : cases) expect_refused_keeping(c, o, before);
     EXPECT_EQ(slurp(picture), slurp(data_dir + "left01.jpg")) << "the input was overwritten";
     // A folder of someone's own data, written into with --force: its files are neither removed
     // (no manifest lists them) nor written (no name the run writes), so one is an input.
