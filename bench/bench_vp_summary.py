@@ -12,6 +12,8 @@ import statistics
 import sys
 
 GOAL_RATIO = 1.10  # issue 13: the pipelined mode within 10 % of the sequential one
+# Issue 13: the sequential mode's steady state at most half the board's 18.57 ms a stereo frame.
+GOAL_SEQUENTIAL_MS = 9.3
 
 
 def median_interval(xs, confidence=0.95):
@@ -28,16 +30,27 @@ def median_interval(xs, confidence=0.95):
     return None if best is None else (xs[best], xs[n - 1 - best])
 
 
-def verdict(interval, goal=GOAL_RATIO):
-    """The goal decided only where the interval of the median lies on one side of it."""
+def decide(interval, goal, within, over):
+    """A goal decided only where the interval of the median lies on one side of it."""
     if interval is None:
         return "undecided (too few rounds for an interval)"
     lo, hi = interval
     if hi <= goal:
-        return f"within {round(100 * (goal - 1))} %"
+        return within
     if lo > goal:
-        return f"more than {round(100 * (goal - 1))} % slower"
+        return over
     return "undecided (the interval straddles the goal; more rounds narrow it)"
+
+
+def verdict(interval, goal=GOAL_RATIO):
+    """The pipelined mode's ratio to the sequential one."""
+    pct = round(100 * (goal - 1))
+    return decide(interval, goal, f"within {pct} %", f"more than {pct} % slower")
+
+
+def time_verdict(interval_ms, goal_ms=GOAL_SEQUENTIAL_MS):
+    """The sequential mode's steady state, ms a frame."""
+    return decide(interval_ms, goal_ms, f"within {goal_ms} ms", f"over {goal_ms} ms")
 
 
 def read_results(path):
@@ -65,6 +78,13 @@ def main(argv):
         print(f"{mode:<11} {name:<9} {1000 * statistics.median(steady):8.2f} ({1000 * min(steady):5.2f})"
               f" {1000 * statistics.median(cpu):7.2f} ({1000 * min(cpu):5.2f})"
               f" {1000 * statistics.median(start):6.0f} ({1000 * min(start):4.0f})   {sims.get((mode, name), '')}")
+    for (mode, name), steady in steadies.items():
+        if mode != "sequential":
+            continue
+        ci = median_interval([1000 * x for x in steady])
+        between = f", 95 % interval of the median {ci[0]:.2f} to {ci[1]:.2f}" if ci else ""
+        print(f"sequential, {name}: {1000 * statistics.median(steady):.2f} ms a frame{between}")
+        print(f"  the goal on {name}: sequential {time_verdict(ci)}")
     for (mode, name), steady in steadies.items():
         seq = ("sequential", name)
         if mode != "overlap" or seq not in steadies:

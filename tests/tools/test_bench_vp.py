@@ -38,6 +38,13 @@ class Verdict(unittest.TestCase):
         self.assertTrue(summary.verdict((1.05, 1.15)).startswith("undecided"))
         self.assertTrue(summary.verdict(None).startswith("undecided"))
 
+    def test_the_sequential_time_by_the_same_rule(self):
+        self.assertEqual(summary.time_verdict((7.0, 9.1)), "within 9.3 ms")
+        self.assertEqual(summary.time_verdict((7.0, 9.3)), "within 9.3 ms")
+        self.assertEqual(summary.time_verdict((9.31, 9.8)), "over 9.3 ms")
+        self.assertTrue(summary.time_verdict((9.0, 9.5)).startswith("undecided"))
+        self.assertTrue(summary.time_verdict(None).startswith("undecided"))
+
 
 class Script(unittest.TestCase):
     def run_bench(self, *args):
@@ -64,6 +71,11 @@ class Script(unittest.TestCase):
                 self.assertEqual(len(ratio), 1, p.stdout)
                 self.assertIn("95 % interval of the median", ratio[0])
             self.assertEqual(len([l for l in lines if l.startswith(f"  the goal on {name}: overlap ")]), 1, p.stdout)
+            self.assertEqual(len([l for l in lines if l.startswith(f"  the goal on {name}: sequential ")]), 1,
+                             p.stdout)
+            time = [l for l in lines if l.startswith(f"sequential, {name}: ")]
+            self.assertEqual(len(time), 1, p.stdout)
+            self.assertIn("ms a frame, 95 % interval of the median", time[0])
 
     def test_bad_options_are_refused_in_one_line(self):
         for args, what in ((["--runs", "0"], "0 is not a whole number"), (["--short", "3", "--long", "2"], "must exceed"),
