@@ -9,6 +9,7 @@
 #include "harris/stereo.h"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace hvp::app {
 namespace {
@@ -228,6 +229,12 @@ config::registry make() {
 
 }  // namespace
 
+// "name=value (origin)": a value as a refusal of two parameters names it, with where it
+// came from, since either may be a default or come from a file.
+std::string given(const config::settings& s, const std::string& name) {
+    return name + "=" + config::value_text(s.value(name)) + " (" + config::origin_name(s.origin_of(name)) + ")";
+}
+
 std::string combination_problem(const config::settings& s) {
     const bool dedicated = s.choice("accel.arch") == "dedicated";
     const accel_timing defaults;
@@ -242,8 +249,8 @@ std::string combination_problem(const config::settings& s) {
         const uint64_t n = s.integer(b.name);
         // The dedicated model passes rows module to module in lock step, one spare slot each.
         if (dedicated && n < b.paper)
-            return std::string(b.name) + " = " + std::to_string(n) +
-                   " leaves the dedicated architecture no spare row (" + std::to_string(b.paper) + " at least)";
+            return given(s, b.name) + " leaves " + given(s, "accel.arch") + " no spare row (" +
+                   std::to_string(b.paper) + " at least)";
     }
     return "";
 }
@@ -330,9 +337,27 @@ std::string board_problem(const config::settings& s) {
     // parameters: the registry refuses other values.
     const uint64_t bl = s.integer("mig.burst_length");
     if (const uint64_t words = s.integer("mig.wdf_depth"); words < bl / 2)
-        return "mig.wdf_depth=" + std::to_string(words) + " is less than a BL" + std::to_string(bl) + " burst's " +
+        return given(s, "mig.wdf_depth") + " holds less than one burst of " + given(s, "mig.burst_length") + ": " +
                std::to_string(bl / 2) + " words";
     return "";
+}
+
+std::string capture_timeout_warning(const config::settings& s) {
+    // f_PCLK = XCLK x PLL / (2 (CLKRC[5:0] + 1)), XCLK x PLL with CLKRC[6]; the firmware
+    // leaves COM4's PLL at its reset 4x (docs/camera-display.md).
+    namespace ov = ov7720_regs;
+    const uint64_t clkrc = s.integer("fw.clkrc"), xclk = s.integer("sensor.xclk_hz");
+    const unsigned pll = ov::pll_factor(ov::COM4_RESET);
+    const double pclk_hz =
+        double(xclk) * pll / ((clkrc & ov::CLKRC_NO_PRESCALE) ? 1.0 : 2.0 * double((clkrc & ov::CLKRC_DIV_MASK) + 1));
+    const ov::resolution& res = s.choice("sensor.resolution") == "qvga" ? ov::qvga : ov::vga;
+    const double frame_ms = double(res.pclk_per_line) * res.lines_per_frame / pclk_hz * 1e3;
+    const double timeout_ms = double(s.integer("fw.capture_timeout_us")) / 1e3;
+    if (timeout_ms >= 3 * frame_ms) return "";
+    char frame[32];
+    std::snprintf(frame, sizeof frame, "%.1f", frame_ms);
+    return given(s, "fw.capture_timeout_us") + " is less than three sensor frame times (3 x " + frame + " ms at " +
+           given(s, "fw.clkrc") + " and " + given(s, "sensor.xclk_hz") + "): a stereo capture may time out";
 }
 
 std::string timeout_hint(const std::string& failure) {
@@ -348,12 +373,8 @@ std::string timeout_hint(const std::string& failure) {
 
 std::string stereo_problem(const config::settings& s) {
     // The one check between two parameters, in their names (the rest are each one's range).
-    // Each with where it was given, since one of the two may be a default or come from a file.
-    if (const uint64_t lo = s.integer("stereo.min_disparity"), hi = s.integer("stereo.max_disparity"); lo > hi)
-        return "stereo.min_disparity=" + std::to_string(lo) + " (" +
-               config::origin_name(s.origin_of("stereo.min_disparity")) +
-               ") is above stereo.max_disparity=" + std::to_string(hi) + " (" +
-               config::origin_name(s.origin_of("stereo.max_disparity")) + ")";
+    if (s.integer("stereo.min_disparity") > s.integer("stereo.max_disparity"))
+        return given(s, "stereo.min_disparity") + " is above " + given(s, "stereo.max_disparity");
     try {
         stereo_params(s).validate();
         stereo_rig(s).validate();

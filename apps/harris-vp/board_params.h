@@ -25,6 +25,13 @@ const config::registry& board_params();
 // line naming the parameter; "" when nothing is.
 std::string combination_problem(const config::settings& s);
 
+// "" or one line saying that fw.capture_timeout_us is shorter than a capture can take at
+// the sensors' frame time (three frame times: the next VSYNC of both sensors, then a
+// frame), so that a slower fw.clkrc or sensor.xclk_hz without a longer timeout is told
+// before the run instead of a timeout after it. A warning, not a refusal: a short timeout
+// is also how a firmware's timeout path is tried.
+std::string capture_timeout_warning(const config::settings& s);
+
 // The board and the firmware job as the settings say (frames are --frames', not a parameter).
 void apply(const config::settings& s, board_config& board, fw::job_config& job);
 

@@ -74,6 +74,9 @@ int sc_main(int argc, char** argv) {
     job.frames = uint32_t(o.frames);
     hvp::board_config cfg;
     hvp::app::apply(*o.params, cfg, job);  // every parameter (board_params.h)
+    // Said before the run, not after a timeout (board_params.h).
+    if (const std::string w = hvp::app::capture_timeout_warning(*o.params); !w.empty())
+        SC_REPORT_WARNING("hvp/config", w.c_str());
 
     hvp::run_report report(o.clock_mhz, cfg.arch, job.width, job.height);
     report.set_resources(hvp::estimate_resources(cfg.arch, cfg.timing));

@@ -286,7 +286,8 @@ TEST(params, every_refusal_is_exit_2_and_one_line_before_anything_runs) {
         {"--set mig.burst_length=6", "--set mig.burst_length=6 is not one of 4|8"},
         {"--set mig.burst_length=12", "--set mig.burst_length=12 is not one of 4|8"},
         {"--set stereo.window=4", "--set stereo.window=4 is not one of 3,5..15"},
-        {"--set mig.burst_length=8 --set mig.wdf_depth=3", "mig.wdf_depth=3 is less than a BL8 burst's 4 words"},
+        {"--set mig.burst_length=8 --set mig.wdf_depth=3",
+         "mig.wdf_depth=3 (command line) holds less than one burst of mig.burst_length=8 (command line): 4 words"},
         {"--config " + unknown.string(),
          "--config " + unknown.string() + ": board.clock_hz is not a parameter (did you mean board.clock_mhz?)"},
         {"--config " + twice.string(), "--config " + twice.string() + ": board.clock_mhz is given twice"},
@@ -354,3 +355,27 @@ TEST(params, report_names_the_build_and_hashes_the_inputs) {
 }
 
 }  // namespace
+
+// A slower sensor clock without a longer capture timeout is told before the run, as a warning
+// (a short timeout is also how a firmware's timeout path is tried): at fw.clkrc=36 a frame is
+// 1568 x 510 PCLK of 24 MHz x 4 / 74, 616.4 ms, and a capture can take three (1849.3 ms).
+TEST(params, a_capture_timeout_under_three_sensor_frames_is_told_before_the_run) {
+    const std::string warning =
+        "fw.capture_timeout_us=1849000 (command line) is less than three sensor frame times (3 x 616.4 ms at "
+        "fw.clkrc=36 (command line) and sensor.xclk_hz=24000000 (default)): a stereo capture may time out";
+    const fs::path short_out = scratch("capture_timeout_short"), long_out = scratch("capture_timeout_long");
+    const auto warned =
+        vp("--save-frames none --frames 1 --set fw.clkrc=36 --set fw.capture_timeout_us=1849000 --out " +
+           short_out.string());
+    EXPECT_EQ(warned.status, 0) << warned.err;
+    EXPECT_EQ(lines(warned.err), std::vector<std::string>{"harris-vp: warning: " + warning});
+    const json w = json::parse(slurp(short_out / "report.json"))["warnings"];
+    EXPECT_EQ(w["count"], 1);
+    EXPECT_EQ(w["first"], json::array({warning}));
+    // Three frame times or more: nothing to say.
+    const auto quiet = vp("--save-frames none --frames 1 --set fw.clkrc=36 --set fw.capture_timeout_us=1850000 --out " +
+                          long_out.string());
+    EXPECT_EQ(quiet.status, 0) << quiet.err;
+    EXPECT_EQ(quiet.err, "");
+    EXPECT_EQ(json::parse(slurp(long_out / "report.json"))["warnings"]["count"], 0);
+}

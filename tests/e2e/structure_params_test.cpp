@@ -111,7 +111,8 @@ TEST(structure_params, feeding_br_counts_that_are_not_whole_rows_or_too_few_are_
         {"--set accel.nms.feeding_brs=15",
          "harris-vp: --set accel.nms.feeding_brs=15 is not one of 14,16..48 (a multiple of 2)\n"},
         {"--arch dedicated --set accel.sogp.feeding_brs=5",
-         "harris-vp: accel.sogp.feeding_brs = 5 leaves the dedicated architecture no spare row (6 at least)\n"},
+         "harris-vp: accel.sogp.feeding_brs=5 (command line) leaves accel.arch=dedicated (command line) no spare row "
+         "(6 at least)\n"},
         {"--set accel.cm.feeding_brs=12", "is not one of 15,18..48"},
         {"--set accel.coord_capacity=0", "outside 1..1024"},
         {"--set accel.coord_capacity=1025", "outside 1..1024"},

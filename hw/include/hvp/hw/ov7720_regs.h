@@ -61,6 +61,11 @@ constexpr uint8_t COM4_PLL_BYPASS = 0x00;
 constexpr uint8_t COM4_PLL_4X = 0x40;
 constexpr uint8_t COM4_PLL_6X = 0x80;
 constexpr uint8_t COM4_PLL_8X = 0xC0;
+// The PLL's factor COM4 selects: 1 (bypassed), 4, 6 or 8.
+constexpr unsigned pll_factor(uint8_t com4) { return (com4 >> 6) == 0 ? 1u : 2u * (com4 >> 6) + 2u; }
+static_assert(pll_factor(COM4_PLL_BYPASS) == 1 && pll_factor(COM4_PLL_4X) == 4 && pll_factor(COM4_PLL_6X) == 6 &&
+                  pll_factor(COM4_PLL_8X) == 8,
+              "COM4 [7:6]");
 
 // CLKRC: the internal clock is the PLL's output / (2 x ([5:0] + 1)); [6] set: the PLL's
 // output undivided; [7] reserved (set at reset)
