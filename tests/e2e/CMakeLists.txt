@@ -46,3 +46,7 @@ add_dependencies(structure_params_tests harris-vp harris-ref)
 hvp_add_gtest(pipeline_tests e2e SOURCES pipeline_test.cpp LIBS hvp_test_files nlohmann_json::nlohmann_json)
 target_compile_definitions(pipeline_tests PRIVATE HARRIS_VP="$<TARGET_FILE:harris-vp>")
 add_dependencies(pipeline_tests harris-vp)
+# Seeded random configurations: timing and structure never change the corners; refusals are one line.
+hvp_add_gtest(random_configs_tests e2e SOURCES random_configs_test.cpp LIBS hvp_test_files nlohmann_json::nlohmann_json)
+target_compile_definitions(random_configs_tests PRIVATE HARRIS_VP="$<TARGET_FILE:harris-vp>")
+add_dependencies(random_configs_tests harris-vp)
