@@ -87,7 +87,9 @@ void handler(const sc_report& r, const sc_actions& actions) {
     }
     if (r.get_severity() == SC_FATAL || (r.get_severity() == SC_ERROR && !sc_is_running())) {
         std::cerr.flush();
-        std::_Exit(exit_failed);  // nothing has been written yet, or the model cannot go on
+        // Nothing has been written yet, or the model cannot go on: no destructors, no atexit,
+        // but the at_quick_exit cleanup of harris-vp's own temporary folder (preflight.cpp).
+        std::quick_exit(exit_failed);
     }
     if (r.get_severity() == SC_ERROR) {
         // The model that reported it carries on as far as this delta cycle; the run

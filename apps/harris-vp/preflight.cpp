@@ -1,5 +1,6 @@
 #include "preflight.h"
 #include "input_hashes.h"
+#include "stop_signals.h"
 
 #include "imaging/frame_sources.h"
 #include "imaging/opencv_io.h"
@@ -201,7 +202,7 @@ void check_inputs_against_outputs(const options& o, const nlohmann::ordered_json
 // Qt, for --window: its own warnings ("This plugin does not support propagateSizeHints()") are
 // outside harris-vp's form and its levels, so they are off unless the user set QT_LOGGING_RULES;
 // and without XDG_RUNTIME_DIR it makes $TMPDIR/runtime-$USER and leaves it behind, so the run
-// gives it a private one, removed when harris-vp exits.
+// gives it a private one, removed however harris-vp ends (stop_signals.h).
 std::string qt_runtime_dir;
 void remove_qt_runtime_dir() {
     std::error_code ec;
@@ -215,6 +216,8 @@ void quiet_qt() {
     if (!mkdtemp(pattern.data())) return;  // Qt makes its own, as without harris-vp
     qt_runtime_dir = pattern;
     std::atexit(remove_qt_runtime_dir);
+    std::at_quick_exit(remove_qt_runtime_dir);  // a fatal report's exit (logging.cpp)
+    remove_when_killed(qt_runtime_dir);         // Qt leaves nothing in it: rmdir is enough
     setenv("XDG_RUNTIME_DIR", qt_runtime_dir.c_str(), 1);
 }
 

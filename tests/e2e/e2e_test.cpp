@@ -270,6 +270,27 @@ TEST(e2e, window_shows_through_the_opencv_module_or_says_why_not) {
     EXPECT_TRUE(fs::exists(shown / "frame0000/left.png"));
 }
 
+// The second Ctrl-C kills a run at once (the first stops it at the frame's end): the Qt
+// runtime folder harris-vp made goes with it. Frames of a long relaxation (about 0.3 s each
+// here) leave the second signal, 10 ms after the first, inside the frame the first one ends.
+TEST(e2e, window_runtime_folder_goes_when_a_second_signal_kills_the_run) {
+    if (!fs::exists(data_dir + "aloeL.jpg")) GTEST_SKIP() << "needs Debian's opencv-doc";
+    const fs::path out = scratch("window_killed"), tmp = scratch("window_killed_tmp");
+    fs::create_directories(tmp);
+    const std::string vp = "env -u XDG_RUNTIME_DIR TMPDIR=" + tmp.string() +
+                           " QT_QPA_PLATFORM=offscreen SC_COPYRIGHT_MESSAGE=DISABLE " + std::string(HARRIS_VP) +
+                           " --window --quiet --save-frames none --frames 100000 --set stereo.enable=true"
+                           " --set stereo.algorithm=relaxation --set stereo.iterations=64 --set stereo.radius=63"
+                           " --set stereo.candidates=32 --set fw.stereo_timeout_us=100000000 --left " +
+                           data_dir + "aloeL.jpg --right " + data_dir + "aloeR.jpg --out " + out.string();
+    // Signalled once its first frame is out (the run has begun), within a minute.
+    const auto r = hvp::testing::run_command(vp + " & pid=$!; i=0; while [ ! -d " + out.string() +
+                                             "/frame0000 ] && [ $i -lt 6000 ]; do sleep 0.01; i=$((i+1)); done;"
+                                             " kill -INT $pid; sleep 0.01; kill -INT $pid; wait $pid; echo status=$?");
+    EXPECT_EQ(r.out, "status=130\n") << r.err;
+    EXPECT_TRUE(fs::is_empty(tmp)) << "left in TMPDIR: " << fs::directory_iterator(tmp)->path();
+}
+
 TEST(e2e, window_without_the_opencv_module_is_one_line_naming_it_and_status_2) {
     const auto r = run("QT_QPA_PLATFORM=offscreen HVP_OPENCV_IO=/no/libhvp_opencv_io.so " + std::string(HARRIS_VP),
                        "--window --out " + scratch("window").string());
