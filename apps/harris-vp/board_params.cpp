@@ -229,11 +229,15 @@ config::registry make() {
 
 }  // namespace
 
+namespace {
+
 // "name=value (origin)": a value as a refusal of two parameters names it, with where it
 // came from, since either may be a default or come from a file.
 std::string given(const config::settings& s, const std::string& name) {
     return name + "=" + config::value_text(s.value(name)) + " (" + config::origin_name(s.origin_of(name)) + ")";
 }
+
+}  // namespace
 
 std::string combination_problem(const config::settings& s) {
     const bool dedicated = s.choice("accel.arch") == "dedicated";
@@ -344,7 +348,7 @@ std::string board_problem(const config::settings& s) {
 
 std::string capture_timeout_warning(const config::settings& s) {
     // f_PCLK = XCLK x PLL / (2 (CLKRC[5:0] + 1)), XCLK x PLL with CLKRC[6]; the firmware
-    // leaves COM4's PLL at its reset 4x (docs/camera-display.md).
+    // leaves COM4's PLL at its reset 4x (COM4_RESET, docs/camera-display.md).
     namespace ov = ov7720_regs;
     const uint64_t clkrc = s.integer("fw.clkrc"), xclk = s.integer("sensor.xclk_hz");
     const unsigned pll = ov::pll_factor(ov::COM4_RESET);
