@@ -4,7 +4,8 @@
 // structure parameter may move clocks, never what the accelerator computes, so every run
 // of two frames must either finish with the corners the same inputs give at the defaults
 // (and with report.json's DDR2 use by initiator adding up to the whole run's bytes), or be
-// refused before it runs: exit 2 and one line naming a parameter. The seed is fixed, so a
+// refused before it runs: exit 2 and one line naming a parameter. Each finished run's
+// clocks must add up as report.json's breakdown says they do. The seed is fixed, so a
 // failure names a configuration that fails again.
 #include "test_files.h"
 
@@ -174,6 +175,25 @@ TEST(random_configs, timing_and_structure_never_change_the_corners_and_refusals_
         const auto& whole = j["ddr2"]["whole_run"];
         EXPECT_EQ(double(used), whole["bytes_read"].get<double>() + whole["bytes_written"].get<double>()) << args;
         EXPECT_EQ(j["frames_completed"], 2) << args;
+        // Every phase's clocks split by mechanism add up to them, and the frame is its
+        // phases (one after another, or all at once in the dedicated architecture) and the
+        // controller's clocks between them.
+        const auto& phases = j["phases"];
+        double phase_sum = 0;
+        for (const auto& [name, b] : j["breakdown"].items()) {
+            if (!b.is_object()) continue;
+            double parts = 0;
+            for (const auto& [part, clocks] : b.items())
+                if (clocks.is_number()) parts += clocks.get<double>();
+            const double cycles = phases.at(name)["cycles"].get<double>();
+            EXPECT_DOUBLE_EQ(parts, cycles) << name << ": " << args;
+            const double occupancy = phases.at(name)["occupancy_active"].get<double>();
+            EXPECT_TRUE(occupancy > 0 && occupancy <= 1) << name << " " << occupancy << ": " << args;
+            phase_sum = j["arch"] == "dedicated" ? cycles : phase_sum + cycles;
+        }
+        EXPECT_DOUBLE_EQ(j["total_cycles"].get<double>(),
+                         phase_sum + j["breakdown"]["controller_between_phases"].get<double>())
+            << args;
     }
     // Most draws are boards that run; a handful are combinations refused.
     EXPECT_GE(finished, 45u);
