@@ -76,11 +76,18 @@ uint32_t system_report::dropped_before(std::size_t i) const {
     return uint32_t(std::max(0.0, std::round(gap_ms / sensor_frame_ms_) - 1));
 }
 
-// Stereo frames a second from the first capture to the last: the rate the board
-// keeps up once it runs (the start-up before the first capture is not in it).
+// Stereo frames a second once the board runs (the start-up before the first capture is not
+// in it): the frames after the first over the longer of two spans, first capture to last and
+// first frame's corners to last. At the board's entry alone a short pipelined run overstates
+// it: its second image set lets the first two captures come a sensor frame apart however long
+// the processing takes (2 frames at 10 MHz: 29.96 fps of captures, 4.94 of corners). At its
+// exit alone a run keeping up with the sensors would show a hair above their rate, when the
+// first frame's phases took a few clocks longer than the last's.
 double system_report::fps() const {
     if (frames_.size() < 2) return 0;
-    const double span_s = double(frames_.back().captured_ns - frames_.front().captured_ns) * 1e-9;
+    const uint64_t captures = frames_.back().captured_ns - frames_.front().captured_ns;
+    const uint64_t corners = frames_.back().corners_ns - frames_.front().corners_ns;
+    const double span_s = double(std::max(captures, corners)) * 1e-9;
     return span_s > 0 ? double(frames_.size() - 1) / span_s : 0;
 }
 

@@ -111,6 +111,33 @@ TEST_F(pipeline_test, overlap_at_50_mhz_drops_frames_and_counts_them) {
     expect_same_corners(seq, ovl, n);
 }
 
+// At 10 MHz a frame's processing (185 ms) is more than five sensor frames. The second image
+// set still lets the first two captures come one sensor frame apart, so a rate of captures
+// would give 30 fps over two frames; the board's rate is that of its corners, which a short
+// run shows as a long one does.
+TEST_F(pipeline_test, a_short_run_at_a_slow_clock_reports_the_rate_a_long_one_sustains) {
+    const run_result two = harris_vp("slow2", "--clock-mhz 10 --set fw.pipeline=overlap", 2),
+                     twelve = harris_vp("slow12", "--clock-mhz 10 --set fw.pipeline=overlap", 12);
+    const auto& s = two.report["system"];
+    const auto& f = s["per_frame"];
+    ASSERT_EQ(f.size(), 2u);
+    const double period_ms = 1000.0 / s["sensor_fps"].get<double>();
+    // One sensor frame apart (their ends move by the DDR2's service of each capture's last
+    // row, 55 us here), not the five or more the processing takes.
+    const double captures_ms = f[1]["captured_ms"].get<double>() - f[0]["captured_ms"].get<double>();
+    EXPECT_GT(captures_ms, 0.5 * period_ms);
+    EXPECT_LT(captures_ms, 1.5 * period_ms);
+    auto corners_ms = [](const nlohmann::json& fr) {
+        return fr["captured_ms"].get<double>() + fr["capture_to_corners_ms"].get<double>();
+    };
+    const double fps = s["fps"].get<double>();
+    EXPECT_NEAR(fps, 1000.0 / (corners_ms(f[1]) - corners_ms(f[0])), 1e-6 * fps);
+    EXPECT_LT(fps, s["sensor_fps"].get<double>() / 5);
+    // Within 1 % of twelve frames' (where the sensor frames dropped show), not six times it.
+    EXPECT_NEAR(fps, twelve.report["system"]["fps"].get<double>(), 0.01 * fps);
+    EXPECT_GT(twelve.report["system"]["frames_dropped"].get<int>(), 0);
+}
+
 // The right sensor's frames start 1.5 ms after the left's. A capture armed between the two
 // starts has missed the left frame of that period; the CMOD must not pair the right image of
 // that period with the left one of the next (33 ms later): it waits for the next period on

@@ -191,6 +191,23 @@ TEST(random_configs, timing_and_structure_never_change_the_corners_and_refusals_
             EXPECT_TRUE(occupancy > 0 && occupancy <= 1) << name << " " << occupancy << ": " << args;
             phase_sum = j["arch"] == "dedicated" ? cycles : phase_sum + cycles;
         }
+        // The board as a system: frames captured one after the other, each one's corners
+        // before its display, and each latency's min, mean and max in order.
+        const auto& sys = j["system"];
+        EXPECT_GT(sys["fps"].get<double>(), 0) << args;
+        double captured = -1;
+        for (const auto& f : sys["per_frame"]) {
+            EXPECT_GT(f["captured_ms"].get<double>(), captured) << args;
+            captured = f["captured_ms"].get<double>();
+            if (f["capture_to_display_ms"].is_number()) {
+                EXPECT_LT(f["capture_to_corners_ms"].get<double>(), f["capture_to_display_ms"].get<double>())
+                    << "frame " << f["frame"] << ": " << args;
+            }
+        }
+        for (const auto& [what, l] : sys["latency_ms"].items()) {
+            EXPECT_LE(l["min"].get<double>(), l["mean"].get<double>()) << what << ": " << args;
+            EXPECT_LE(l["mean"].get<double>(), l["max"].get<double>()) << what << ": " << args;
+        }
         EXPECT_DOUBLE_EQ(j["total_cycles"].get<double>(),
                          phase_sum + j["breakdown"]["controller_between_phases"].get<double>())
             << args;
