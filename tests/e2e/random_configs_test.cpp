@@ -5,8 +5,9 @@
 // of two frames must either finish with the corners the same inputs give at the defaults
 // (and with report.json's DDR2 use by initiator adding up to the whole run's bytes), or be
 // refused before it runs: exit 2 and one line naming a parameter. Each finished run's
-// clocks must add up as report.json's breakdown says they do. The seed is fixed, so a
-// failure names a configuration that fails again.
+// clocks and DDR2 counters must add up as report.json's breakdown and docs/memory.md say
+// they do, and its system figures be in order. The seed is fixed, so a failure names a
+// configuration that fails again.
 #include "test_files.h"
 
 #include <gtest/gtest.h>
@@ -174,6 +175,15 @@ TEST(random_configs, timing_and_structure_never_change_the_corners_and_refusals_
             if (u.is_object() && u.contains("bytes")) used += u["bytes"].get<uint64_t>();
         const auto& whole = j["ddr2"]["whole_run"];
         EXPECT_EQ(double(used), whole["bytes_read"].get<double>() + whole["bytes_written"].get<double>()) << args;
+        // The DDR2's counters as docs/memory.md defines them: each burst a row hit, miss or
+        // empty bank; an activate for each miss and empty bank; BL/2 data clocks a burst.
+        const uint64_t bursts = whole["bursts"], hits = whole["row_hits"], misses = whole["row_misses"],
+                       empty = whole["row_empty"];
+        EXPECT_EQ(bursts, hits + misses + empty) << args;
+        EXPECT_EQ(whole["activates"].get<uint64_t>(), misses + empty) << args;
+        EXPECT_EQ(whole["data_clocks"].get<uint64_t>(),
+                  bursts * j["config"]["mig.burst_length"]["value"].get<uint64_t>() / 2)
+            << args;
         EXPECT_EQ(j["frames_completed"], 2) << args;
         // Every phase's clocks split by mechanism add up to them, and the frame is its
         // phases (one after another, or all at once in the dedicated architecture) and the
