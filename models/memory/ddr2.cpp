@@ -7,12 +7,23 @@
 #include <sys/mman.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <new>
 
 namespace hvp {
 namespace {
 constexpr const char* msg_type = "hvp/ddr2";
+
+// Above the grade's fastest clock (its tCK) the datasheet's timings are not met: the run goes
+// on, and says so with both clocks.
+void warn_if_faster_than_grade(const std::string& who, uint64_t clock_ps, const ddr2_grade& g) {
+    if (clock_ps >= static_cast<uint64_t>(g.tck_ns * 1000.0 + 0.5)) return;
+    char m[200];
+    std::snprintf(m, sizeof m, "%s: memory clock %.6g MHz is faster than %s allows (%.6g MHz, tCK %.6g ns)",
+                  who.c_str(), 1e6 / double(clock_ps), g.speed, 1e3 / g.tck_ns, g.tck_ns);
+    SC_REPORT_WARNING(msg_type, m);
+}
 
 uint64_t clock_ps(const sc_core::sc_time& t) { return static_cast<uint64_t>(t.to_seconds() * 1e12 + 0.5); }
 }  // namespace
@@ -115,8 +126,7 @@ ddr2::ddr2(sc_core::sc_module_name name, const ddr2_config& cfg)
       engine_(ddr2_clocks::derive(*grade_, clock_ps(clock_), cfg.burst_length), cfg.policy) {
     if (cfg.burst_length != 4 && cfg.burst_length != 8)
         SC_REPORT_ERROR(msg_type, (std::string(this->name()) + ": burst length must be 4 or 8").c_str());
-    if (clock_ps(clock_) < static_cast<uint64_t>(grade_->tck_ns * 1000.0 + 0.5))
-        SC_REPORT_WARNING(msg_type, (std::string(this->name()) + ": clock faster than the grade allows").c_str());
+    warn_if_faster_than_grade(this->name(), clock_ps(clock_), *grade_);
     socket.register_b_transport(this, &ddr2::b_transport);
     socket.register_transport_dbg(this, &ddr2::transport_dbg);
     socket.register_get_direct_mem_ptr(this, &ddr2::get_direct_mem_ptr);
@@ -129,8 +139,7 @@ void ddr2::configure(sc_core::sc_time clock, unsigned burst_length, const ddr2_p
     engine_ =
         ddr2_engine(ddr2_clocks::derive(*grade_, clock_ps(clock), burst_length), policy, clock_at_or_after(origin));
     engine_.set_observer(watching);
-    if (clock_ps(clock_) < static_cast<uint64_t>(grade_->tck_ns * 1000.0 + 0.5))
-        SC_REPORT_WARNING(msg_type, (std::string(name()) + ": clock faster than the grade allows").c_str());
+    warn_if_faster_than_grade(name(), clock_ps(clock_), *grade_);
 }
 
 uint64_t ddr2::clock_at_or_after(const sc_core::sc_time& t) const {

@@ -211,7 +211,7 @@ TEST(e2e, report_json_names_the_warnings_quiet_did_not_print) {
     EXPECT_TRUE(none["first"].empty());
     const auto w = nlohmann::json::parse(slurp(over / "report.json"))["warnings"];
     EXPECT_GE(w["count"].get<int>(), 1);
-    EXPECT_EQ(w["first"].at(0), "ml501.ddr2: clock faster than the grade allows");
+    EXPECT_EQ(w["first"].at(0), "ml501.ddr2: memory clock 400 MHz is faster than DDR2-400 allows (200 MHz, tCK 5 ns)");
 }
 
 TEST(e2e, bad_input_gives_one_line_and_status_2) {

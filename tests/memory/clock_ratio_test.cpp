@@ -122,7 +122,7 @@ TEST(mig_clock_ratio_limits, a_memory_clock_above_the_grade_is_reported) {
     // DDR2-400 at 4 x 100 MHz: its timings are not met at 400 MHz.
     hvp::testing::expect_reports expect;
     bench b("b", {"overclocked", 4, "DDR2-400", 2500, 0, 0, 0, 0, 0, 0});
-    EXPECT_TRUE(hvp::testing::reported("clock faster than the grade allows"));
+    EXPECT_TRUE(hvp::testing::reported("memory clock 400 MHz is faster than DDR2-400 allows (200 MHz, tCK 5 ns)"));
 }
 
 }  // namespace
