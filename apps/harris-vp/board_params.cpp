@@ -347,13 +347,11 @@ std::string board_problem(const config::settings& s) {
 }
 
 std::string capture_timeout_warning(const config::settings& s) {
-    // f_PCLK = XCLK x PLL / (2 (CLKRC[5:0] + 1)), XCLK x PLL with CLKRC[6]; the firmware
-    // leaves COM4's PLL at its reset 4x (COM4_RESET, docs/camera-display.md).
+    // The sensor's PCLK as its model has it (ov7720_regs.h); the firmware leaves COM4's PLL at
+    // its reset 4x (COM4_RESET, docs/camera-display.md).
     namespace ov = ov7720_regs;
-    const uint64_t clkrc = s.integer("fw.clkrc"), xclk = s.integer("sensor.xclk_hz");
-    const unsigned pll = ov::pll_factor(ov::COM4_RESET);
-    const double pclk_hz =
-        double(xclk) * pll / ((clkrc & ov::CLKRC_NO_PRESCALE) ? 1.0 : 2.0 * double((clkrc & ov::CLKRC_DIV_MASK) + 1));
+    const double pclk_hz = double(s.integer("sensor.xclk_hz")) * ov::pll_factor(ov::COM4_RESET) /
+                           ov::clkrc_divider(uint8_t(s.integer("fw.clkrc")));
     const ov::resolution& res = s.choice("sensor.resolution") == "qvga" ? ov::qvga : ov::vga;
     const double frame_ms = double(res.pclk_per_line) * res.lines_per_frame / pclk_hz * 1e3;
     const double timeout_ms = double(s.integer("fw.capture_timeout_us")) / 1e3;

@@ -241,16 +241,12 @@ void ov7720::write_register(uint8_t a, uint8_t v) {
 }
 
 double ov7720::pclk_hz() const {
-    const double f = double(config_.xclk_hz) * pll_factor(regs_[COM4]);
-    const uint8_t clkrc = regs_[CLKRC];
-    return (clkrc & CLKRC_NO_PRESCALE) ? f : f / (2.0 * ((clkrc & CLKRC_DIV_MASK) + 1));
+    return double(config_.xclk_hz) * pll_factor(regs_[COM4]) / clkrc_divider(regs_[CLKRC]);
 }
 
 sc_core::sc_time ov7720::pclk_time(uint64_t pclk) const {
-    const uint8_t clkrc = regs_[CLKRC];
     // ps = pclk x 1e12 / f_PCLK, in integers so that row times are exact.
-    const unsigned __int128 num = static_cast<unsigned __int128>(pclk) * 1000000000000ull *
-                                  ((clkrc & CLKRC_NO_PRESCALE) ? 1u : 2u * ((clkrc & CLKRC_DIV_MASK) + 1u));
+    const unsigned __int128 num = static_cast<unsigned __int128>(pclk) * 1000000000000ull * clkrc_divider(regs_[CLKRC]);
     const uint64_t den = config_.xclk_hz * pll_factor(regs_[COM4]);
     return sc_core::sc_time(double(static_cast<uint64_t>(num / den)), sc_core::SC_PS);
 }

@@ -71,6 +71,11 @@ static_assert(pll_factor(COM4_PLL_BYPASS) == 1 && pll_factor(COM4_PLL_4X) == 4 &
 // output undivided; [7] reserved (set at reset)
 constexpr uint8_t CLKRC_DIV_MASK = 0x3F;
 constexpr uint8_t CLKRC_NO_PRESCALE = 0x40;
+// What CLKRC divides the PLL's output by: f_PCLK = XCLK x pll_factor(COM4) / clkrc_divider(CLKRC).
+constexpr unsigned clkrc_divider(uint8_t clkrc) {
+    return (clkrc & CLKRC_NO_PRESCALE) ? 1u : 2u * ((clkrc & CLKRC_DIV_MASK) + 1u);
+}
+static_assert(clkrc_divider(0x80) == 2 && clkrc_divider(0x3F) == 128 && clkrc_divider(0x7F) == 1, "CLKRC");
 
 // Reset values of the registers above.
 constexpr uint8_t COM3_RESET = 0x10;
