@@ -17,11 +17,11 @@ constexpr const char* msg_type = "hvp/ddr2";
 
 // Above the grade's fastest clock (its tCK) the datasheet's timings are not met: the run goes
 // on, and says so with both clocks.
-void warn_if_faster_than_grade(const std::string& who, uint64_t clock_ps, const ddr2_grade& g) {
-    if (clock_ps >= static_cast<uint64_t>(g.tck_ns * 1000.0 + 0.5)) return;
+void warn_if_faster_than_grade(const std::string& who, uint64_t period_ps, const ddr2_grade& g) {
+    if (period_ps >= static_cast<uint64_t>(g.tck_ns * 1000.0 + 0.5)) return;
     char m[200];
     std::snprintf(m, sizeof m, "%s: memory clock %.6g MHz is faster than %s allows (%.6g MHz, tCK %.6g ns)",
-                  who.c_str(), 1e6 / double(clock_ps), g.speed, 1e3 / g.tck_ns, g.tck_ns);
+                  who.c_str(), 1e6 / double(period_ps), g.speed, 1e3 / g.tck_ns, g.tck_ns);
     SC_REPORT_WARNING(msg_type, m);
 }
 
