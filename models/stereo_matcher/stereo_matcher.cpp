@@ -294,6 +294,7 @@ bool stereo_matcher::run(const job& j, stereo_stats& st) {
             const uint64_t terms = st.work.support_terms - before.support_terms;
             const uint64_t divs = st.work.divisions - before.divisions;
             const uint64_t clocks = ceil_div(terms, timing_.support_lanes) + divs;
+            if (!clocks) continue;  // no corner has a label: nothing enters the update pipeline to drain
             st.busy += clocks;
             st.drain += timing_.update_depth;
             t += clocks + timing_.update_depth;

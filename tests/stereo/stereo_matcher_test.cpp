@@ -250,6 +250,25 @@ TEST(stereo_matcher, rows_no_corner_needs_are_skipped_and_the_band_bounds_the_pr
     EXPECT_EQ(b.results(), stereo::match_frame(l, r, left, {}, p).matches);
 }
 
+// Relaxation (the matcher's other fields at their reset values) on a 64x16 shifted pair with
+// these corners and `sweeps` iterations; the pair is returned for the reference to check against.
+std::pair<harris::image555, harris::image555> run_relaxation(bench& b, const std::vector<harris::corner>& left,
+                                                             const std::vector<harris::corner>& right,
+                                                             uint32_t sweeps) {
+    auto pair = shifted_pair(64, 16, 6);
+    b.load(pair.first, 0);
+    b.load(pair.second, right_base);
+    b.corners(b.coord_left, left);
+    b.corners(b.coord_right, right);
+    hvp::testing::run([&] {
+        b.setup(64, 16, uint32_t(left.size()), uint32_t(right.size()));
+        b.write(DISPARITY, disparity_field(0, 15));
+        b.write(RELAX_B, relax_b_field(sweeps, 15, 5, 48));
+        b.run(CTRL_RELAXATION);
+    });
+    return pair;
+}
+
 // Relaxation: one left corner at (8, 40), right corners at (7, 33), (8, 34) and (12, 30)
 // (the last outside the row band of +- 1), 2 sweeps.
 //  - rows 5..11 (the row +- 2 +- 1): 7 x 240 = 1680 clocks waited;
@@ -260,18 +279,8 @@ TEST(stereo_matcher, rows_no_corner_needs_are_skipped_and_the_band_bounds_the_pr
 //  - 1 clock picks the label. 1680 + 22 + 44 + 1 = 1747.
 TEST(stereo_matcher, relaxation_clocks_worked_out_by_hand) {
     bench b("b");
-    const auto [l, r] = shifted_pair(64, 16, 6);
-    b.load(l, 0);
-    b.load(r, right_base);
     const std::vector<harris::corner> left = {{8, 40, 0}}, right = {{7, 33, 0}, {8, 34, 0}, {12, 30, 0}};
-    b.corners(b.coord_left, left);
-    b.corners(b.coord_right, right);
-    hvp::testing::run([&] {
-        b.setup(64, 16, 1, 3);
-        b.write(DISPARITY, disparity_field(0, 15));
-        b.write(RELAX_B, relax_b_field(2, 15, 5, 48));
-        b.run(CTRL_RELAXATION);
-    });
+    const auto [l, r] = run_relaxation(b, left, right, 2);
     const hvp::stereo_stats& st = b.matcher.last_stats();
     EXPECT_EQ(st.mem_wait, 1680u);
     EXPECT_EQ(st.scan, 2u);
@@ -286,6 +295,27 @@ TEST(stereo_matcher, relaxation_clocks_worked_out_by_hand) {
     const auto want = stereo::match_frame(l, r, left, right, p);
     EXPECT_EQ(b.results(), want.matches);
     EXPECT_EQ(st.work.divisions, want.work.divisions);
+}
+
+// A left corner with no right corner in its row band has no labels: the sweeps have nothing to
+// update, so they cost nothing, not update_depth each (the clocks are those of the rows, the
+// coordinate read, the band's scan and the accept): rows 5..11 as in the test above, 1680; 1
+// coordinate read; 1 right entry passed (row 2, above the band; row 14 below it ends the scan);
+// 1 accept: 1683.
+TEST(stereo_matcher, relaxation_sweeps_over_no_labels_cost_no_clocks) {
+    bench b("b");
+    run_relaxation(b, {{8, 40, 0}}, {{2, 33, 0}, {14, 34, 0}}, 4);
+    const hvp::stereo_stats& st = b.matcher.last_stats();
+    EXPECT_EQ(st.work.candidates, 0u);
+    EXPECT_EQ(st.work.iterations, 4u);
+    EXPECT_EQ(st.drain, 0u);
+    EXPECT_EQ(st.busy, 0u);
+    EXPECT_EQ(st.accept, 1u);
+    EXPECT_EQ(st.mem_wait, 1680u);
+    EXPECT_EQ(st.scan, 1u);
+    EXPECT_EQ(st.cycles, 1683u);
+    EXPECT_EQ(st.cycles, st.mem_wait + st.coord_reads + st.scan + st.accept);
+    EXPECT_TRUE(b.results().empty());
 }
 
 // More matches than RESULT_LIMIT: the first ones are kept, the rest counted as dropped.
