@@ -59,6 +59,10 @@ struct bar {
     double begin_ms, end_ms;
 };
 
+bool is_device_lane(const std::string& lane) {
+    return lane == "CMOD capture" || lane == "CMOD copy" || lane == "display";
+}
+
 // hvp-plot --list's rows, after its header.
 std::vector<bar> listed_bars(const fs::path& db, int frame) {
     const auto p = run_command(std::string(HVP_PLOT) + " " + db.string() + " --list --frame " + std::to_string(frame));
@@ -106,7 +110,7 @@ TEST(hvp_plot, a_pipelined_frame_shows_the_devices_work_that_overlaps_it) {
     for (const bar& b : bars) {
         if (b.lane == "step")
             steps.push_back(b);
-        else if (b.lane != "inner")
+        else if (is_device_lane(b.lane))
             devices.push_back(b);
     }
     const auto children = rec.rows(
@@ -170,8 +174,42 @@ TEST(hvp_plot, a_sequential_frame_has_no_device_lane) {
     EXPECT_EQ(std::count_if(bars.begin(), bars.end(), [](const bar& b) { return b.lane == "step"; }),
               rec.integer("SELECT COUNT(*) FROM steps s JOIN steps f ON s.parent = f.id "
                           "WHERE f.name = 'frame 1'"));
-    for (const bar& b : bars) EXPECT_TRUE(b.lane == "step" || b.lane == "inner") << b.lane << " " << b.name;
+    for (const bar& b : bars) EXPECT_FALSE(is_device_lane(b.lane)) << b.lane << " " << b.name;
     EXPECT_TRUE(std::any_of(bars.begin(), bars.end(), [](const bar& b) { return b.name == "capture"; }));
+    EXPECT_FALSE(std::any_of(bars.begin(), bars.end(), [](const bar& b) { return b.lane == "matcher"; }))
+        << "no matcher lane without stereo.enable";
+}
+
+// The second panel: the frame's accelerator phases on a lane per image and the stereo matcher's
+// run below them, each exactly as the recording has it (to the nanosecond), named by phase and by
+// algorithm.
+TEST(hvp_plot, a_frame_shows_its_phases_and_the_matchers_run) {
+    const fs::path db = scratch("matcher_lanes.db");
+    const auto r =
+        run_command(std::string(HARRIS_VP) + " --quiet --save-frames none --out " + scratch("matcher_lanes").string() +
+                    " --frames 2 --set stereo.enable=true --set stereo.algorithm=relaxation --record " + db.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const hvp::testing::recording_db rec(db);
+    const int64_t t0 = rec.integer("SELECT begin_ps FROM steps WHERE name = 'frame 1'");
+    const auto ms = [&](const std::string& ps) { return double(std::stoll(ps) - t0) / 1e9; };
+    std::vector<bar> lower;
+    for (const bar& b : listed_bars(db, 1))
+        if (b.lane.rfind("phase ", 0) == 0 || b.lane == "matcher") lower.push_back(b);
+    const auto want = rec.rows(
+        "SELECT 'phase ' || image, phase, begin_ps, end_ps FROM phases WHERE frame = 1 "
+        "UNION ALL SELECT 'matcher', algorithm, begin_ps, end_ps FROM stereo_runs WHERE frame = 1");
+    ASSERT_EQ(lower.size(), want.size());
+    ASSERT_EQ(want.size(), 7u) << "six phases and one matcher run";
+    for (const auto& w : want) {
+        const auto it =
+            std::find_if(lower.begin(), lower.end(), [&](const bar& b) { return b.lane == w[0] && b.name == w[1]; });
+        ASSERT_NE(it, lower.end()) << w[0] << " " << w[1];
+        EXPECT_EQ(it->frame, 1);
+        EXPECT_NEAR(it->begin_ms, ms(w[2]), 5e-7) << w[0] << " " << w[1];
+        EXPECT_NEAR(it->end_ms, ms(w[3]), 5e-7) << w[0] << " " << w[1];
+    }
+    EXPECT_EQ(lower.back().lane, "matcher");
+    EXPECT_EQ(lower.back().name, "relaxation");
 }
 
 // --table: table2.png's figures as text. Each phase's mean time and occupancy while active are
