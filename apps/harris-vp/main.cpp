@@ -33,6 +33,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -129,13 +130,22 @@ int sc_main(int argc, char** argv) {
     if (job.overlap) images_taken = [&board](unsigned side) { return board.cmod.images_taken(side); };
     const sc_time clk = board.clock_period();
     clock_now = [&] { return uint64_t(sc_time_stamp() / clk + 0.5); };
+    // An output file directly in an --out folder that does not exist yet needs the folder first
+    // (preflight.h); a refusal below removes it again, with what the run had begun in it.
+    std::error_code made_ec;
+    const bool out_made_early =
+        hvp::app::out_folder_needed_first(o) && std::filesystem::create_directories(o.out, made_ec);
+    auto refuse = [&](const char* option, const std::exception& e) {
+        std::cerr << "harris-vp: " << option << " " << e.what() << "\n";
+        if (out_made_early) std::filesystem::remove_all(o.out, made_ec);
+        return hvp::app::exit_usage;
+    };
     std::unique_ptr<hvp::app::board_timeline> timeline;
     try {
         if (!o.timeline.empty())
             timeline = std::make_unique<hvp::app::board_timeline>(o.timeline, board, o.timeline_rows);
     } catch (const std::exception& e) {
-        std::cerr << "harris-vp: --timeline " << e.what() << "\n";
-        return hvp::app::exit_usage;
+        return refuse("--timeline", e);
     }
     // The window of --record's counters and of --trace's DDR2 bandwidth.
     const uint64_t window_ps = uint64_t(std::llround(o.params->real("record.window_us") * 1e6));
@@ -145,8 +155,7 @@ int sc_main(int argc, char** argv) {
                 o.record, board, window_ps,
                 hvp::app::run_recording::run_facts{o.params->to_json(), in.provenance, o.frames});
     } catch (const std::exception& e) {
-        std::cerr << "harris-vp: --record " << e.what() << "\n";
-        return hvp::app::exit_usage;
+        return refuse("--record", e);
     }
     // The --out folder last of the files a refusal can still stop: making it removes the
     // earlier run's outputs, which a run refused here must leave as they were.
@@ -154,8 +163,7 @@ int sc_main(int argc, char** argv) {
     try {
         out = std::make_unique<hvp::app::output_folder>(o.out);
     } catch (const std::exception& e) {
-        std::cerr << "harris-vp: --out " << e.what() << "\n";
-        return hvp::app::exit_usage;
+        return refuse("--out", e);
     }
     outputs = std::make_unique<hvp::app::frame_outputs>(*out, o, board.dvi_encoder.name());
     outputs->set_rig(hvp::app::stereo_rig(*o.params), int(job.width), int(job.height));

@@ -59,21 +59,23 @@ void check_out(const options& o) {
         usage_error(name + ": cannot be created (" + base.string() + " cannot be written)");
 }
 
-// An output file the run writes (--trace, --timeline, --record), checked without
-// creating it. The trace file is opened by SystemC when the simulation is built, and a
-// failure there would be SystemC's error: all three are refused here instead.
-void check_writable(const char* option, const std::string& path) {
-    if (path.empty()) return;
-    const std::string why = imaging::why_not_writable(path);
-    if (!why.empty()) usage_error(std::string(option) + " " + path + ": " + why);
-}
-
 // The same file however it is spelt (relative, "..", a link to it); the path when it cannot be
 // resolved.
 fs::path resolved(const std::string& path) {
     std::error_code ec;
     fs::path p = fs::weakly_canonical(fs::absolute(path), ec);
     return ec ? fs::absolute(path).lexically_normal() : p;
+}
+
+// An output file the run writes (--trace, --timeline, --record), checked without
+// creating it. The trace file is opened by SystemC when the simulation is built, and a
+// failure there would be SystemC's error: all three are refused here instead. A file
+// directly in an --out folder that does not exist yet is the folder's to check (check_out):
+// the run makes the folder before it opens the file.
+void check_writable(const options& o, const char* option, const std::string& path) {
+    if (path.empty() || in_new_out_folder(o, path)) return;
+    const std::string why = imaging::why_not_writable(path);
+    if (!why.empty()) usage_error(std::string(option) + " " + path + ": " + why);
 }
 
 // `p` relative to the --out folder `out`; empty when it lies outside.
@@ -120,6 +122,11 @@ void check_output_files(const options& o) {
         const auto& [option, path] = files[i];
         if (path->empty()) continue;
         const fs::path p = resolved(*path);
+        // A file where the --out folder is to be (or a folder above it) would stop the folder
+        // from being made, after the file had been written.
+        if (p == out) usage_error(std::string(option) + " " + *path + ": is the --out folder");
+        if (!inside(p, out).empty())
+            usage_error(std::string(option) + " " + *path + ": the --out folder " + o.out + " lies inside it");
         for (std::size_t k = 0; k < i; ++k)
             if (!files[k].second->empty() && resolved(*files[k].second) == p)
                 usage_error(std::string(files[k].first) + " and " + option + " name the same file, " + *path);
@@ -279,6 +286,16 @@ void check_window() {
 
 }  // namespace
 
+bool in_new_out_folder(const options& o, const std::string& path) {
+    std::error_code ec;
+    if (path.empty() || o.out.empty() || fs::exists(o.out, ec)) return false;
+    return resolved(path).parent_path() == resolved(o.out);
+}
+
+bool out_folder_needed_first(const options& o) {
+    return in_new_out_folder(o, o.trace) || in_new_out_folder(o, o.timeline) || in_new_out_folder(o, o.record);
+}
+
 checked_inputs preflight(const options& o) {
     if (o.window) check_window();
     checked_inputs in;
@@ -302,9 +319,9 @@ checked_inputs preflight(const options& o) {
         }
     }
     check_out(o);
-    check_writable("--trace", o.trace);
-    check_writable("--timeline", o.timeline);
-    check_writable("--record", o.record);
+    check_writable(o, "--trace", o.trace);
+    check_writable(o, "--timeline", o.timeline);
+    check_writable(o, "--record", o.record);
     check_output_files(o);
     try {
         in.provenance = provenance(o);

@@ -31,4 +31,11 @@ struct checked_inputs {
 // exit_usage). Creates nothing.
 checked_inputs preflight(const options& o);
 
+// Does `path` (an output file: --trace, --timeline, --record) lie directly in an --out folder
+// that does not exist yet?
+bool in_new_out_folder(const options& o, const std::string& path);
+// Is any of them there? Then the run makes the --out folder before it opens them: with
+// nothing in it yet, making it early removes nothing a refusal should have kept.
+bool out_folder_needed_first(const options& o);
+
 }  // namespace hvp::app

@@ -328,6 +328,14 @@ TEST(cli_refuses, output_files_that_collide_with_each_other_or_with_the_run_s_ou
     for (const auto& c : cases) expect_refused_keeping(c, o, before);
     EXPECT_FALSE(fs::exists(dir / "same.vcd"));
     EXPECT_FALSE(fs::exists(dir / "t.json"));
+    // A file where a new --out folder is to be made, or above it: the folder could not be made
+    // once the file was written, so neither is.
+    const fs::path fresh = scratch("collide_new_out"), above = scratch("collide_above");
+    expect_refused({"--record " + fresh.string(), "--record " + fresh.string() + ": is the --out folder"}, fresh);
+    expect_refused({"--timeline " + above.string(), "--timeline " + above.string() + ": the --out folder " +
+                                                        (above / "run").string() + " lies inside it"},
+                   above / "run");
+    EXPECT_FALSE(fs::exists(above));
     // A file of its own in --out is fine, and stays through a rerun.
     const std::string mine = o + "/timeline.json";
     const auto r = vp("--quiet --frames 1 --timeline " + mine + " --out " + o);
@@ -420,6 +428,25 @@ TEST(cli_accepts, ddr2_grades_in_any_case_save_frames_and_a_trace_named_as_given
     EXPECT_TRUE(fs::exists(trace));  // exactly the name given, not irq.vcd.vcd
     EXPECT_FALSE(fs::exists(trace.string() + ".vcd"));
     EXPECT_NE(slurp(trace).find("irq_accel"), std::string::npos);
+}
+
+// The trace, the timeline and the recording may go into the --out folder when it does not exist
+// yet: the run makes it first. A rerun into it replaces them.
+TEST(cli_accepts, output_files_in_an_out_folder_the_run_makes) {
+    const fs::path out = scratch("files_in_new_out");
+    const std::string files = " --trace " + (out / "irq.vcd").string() + " --timeline " +
+                              (out / "timeline.json").string() + " --record " + (out / "run.db").string();
+    for (int run = 0; run < 2; ++run) {
+        const auto r = vp("--quiet --frames 1" + files + " --out " + out.string());
+        ASSERT_EQ(r.status, 0) << "run " << run << ": " << r.err;
+        EXPECT_TRUE(fs::exists(out / "report.json"));
+        EXPECT_NE(slurp(out / "irq.vcd").find("irq_accel"), std::string::npos);
+        EXPECT_TRUE(nlohmann::json::parse(slurp(out / "timeline.json")).contains("traceEvents"));
+        EXPECT_EQ(hvp::testing::recording_db(out / "run.db")
+                      .integer("SELECT value FROM run_info WHERE key = "
+                               "'frames_done'"),
+                  1);
+    }
 }
 
 TEST(cli_messages, help_lists_the_new_options) {
