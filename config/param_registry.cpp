@@ -163,13 +163,35 @@ const param_def* registry::find(const std::string& name) const {
 }
 
 std::string registry::closest(const std::string& name) const {
+    // The name without its group ("clock_mhz" for board.clock_mhz), when one parameter has it.
+    std::string tail;
+    for (const auto& d : defs_) {
+        const auto dot = d.name.rfind('.');
+        if (dot != std::string::npos && d.name.compare(dot + 1, std::string::npos, name) == 0) {
+            if (!tail.empty()) return "";  // several groups have it: no one guess
+            tail = d.name;
+        }
+    }
+    if (!tail.empty()) return tail;
+    // The start of one name ("mig.sync_quantum" for mig.sync_quantum_clocks).
+    std::string longer;
+    for (const auto& d : defs_)
+        if (d.name.size() > name.size() && d.name.compare(0, name.size(), name) == 0) {
+            if (!longer.empty()) {
+                longer.clear();
+                break;
+            }
+            longer = d.name;
+        }
+    if (!longer.empty() && name.find('.') != std::string::npos) return longer;
     std::string best;
     size_t best_d = SIZE_MAX;
     for (const auto& d : defs_) {
         const size_t e = edit_distance(name, d.name);
         if (e < best_d) best_d = e, best = d.name;
     }
-    return best;
+    // A typo, not another word: a few letters off (a third of the name, at least 2).
+    return best_d <= std::max<size_t>(2, name.size() / 3) ? best : "";
 }
 
 std::string registry::listing() const {
@@ -195,7 +217,11 @@ settings::settings(const registry& r) : reg_(r) {
 
 const param_def& settings::def(const std::string& name) const {
     const param_def* d = reg_.find(name);
-    if (!d) throw param_error(name + " is not a parameter (did you mean " + reg_.closest(name) + "?)");
+    if (!d) {
+        const std::string guess = reg_.closest(name);
+        throw param_error(name + " is not a parameter (" +
+                          (guess.empty() ? "--list-params lists them" : "did you mean " + guess + "?") + ")");
+    }
     return *d;
 }
 

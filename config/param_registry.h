@@ -42,7 +42,9 @@ public:
     void add(param_def d);
     const param_def* find(const std::string& name) const;
     const std::vector<param_def>& all() const { return defs_; }
-    // The defined name nearest to `name` (edit distance), for "did you mean".
+    // For "did you mean": the parameter whose name without its group is `name`, else the one name
+    // that begins with it (given with its group: "mig.sync_quantum"), else the defined name nearest
+    // to it (edit distance) when it is a few letters off; empty when none is.
     std::string closest(const std::string& name) const;
     // What --list-params prints: one line a parameter (name, type, default, unit,
     // range or choices, description, source), aligned.

@@ -87,6 +87,11 @@ TEST(param_registry, refuses_with_the_name_and_the_value_as_written) {
     EXPECT_EQ(refusal(s, "ddr2.grade", "DDR2-1066"), "ddr2.grade=DDR2-1066 is not one of DDR2-400|DDR2-800");
     EXPECT_EQ(refusal(s, "accel.sogp.dept", "3"),
               "accel.sogp.dept is not a parameter (did you mean accel.sogp.depth?)");
+    EXPECT_EQ(refusal(s, "clock_mhz", "50"), "clock_mhz is not a parameter (did you mean board.clock_mhz?)");
+    EXPECT_EQ(refusal(s, "accel.sogp.drains", "1"),
+              "accel.sogp.drains is not a parameter (did you mean accel.sogp.drains_per_row?)");
+    EXPECT_EQ(refusal(s, "nosuch", "1"), "nosuch is not a parameter (--list-params lists them)");
+    EXPECT_EQ(refusal(s, "ddr2.speed", "1"), "ddr2.speed is not a parameter (--list-params lists them)");
     // A refused value leaves the setting as it was.
     EXPECT_EQ(s.integer("accel.sogp.depth"), 10u);
     EXPECT_EQ(s.origin_of("accel.sogp.depth"), origin::defaulted);
