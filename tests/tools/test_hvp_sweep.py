@@ -257,6 +257,18 @@ class BadSweepTest(unittest.TestCase):
         err = self.refused(path)
         self.assertIn("sweep.db: not JSON", err)
 
+    def test_an_out_folder_that_cannot_be_made_is_one_line(self):
+        a_file = os.path.join(self.scratch, "a_file")
+        open(a_file, "w").close()
+        cases = [("/proc/hvp-sweep-out", "--out /proc/hvp-sweep-out: cannot be created (/proc cannot be written)"),
+                 (os.path.join(a_file, "sub"), f"--out {a_file}/sub: {a_file} is not a folder"),
+                 (a_file, f"--out {a_file}: exists and is not a folder")]
+        for out, message in cases:
+            p = sweep("--grid", "board.clock_mhz=50", "--out", out)
+            self.assertEqual(p.returncode, 2, p.stderr)
+            self.assertEqual(p.stderr, f"hvp-sweep: {message}\n")
+        self.assertEqual(os.listdir(self.scratch), ["a_file"], "nothing made")
+
     def test_a_missing_input_is_found_before_anything_runs(self):
         err = self.refused("--grid", "board.clock_mhz=50", "--left", os.path.join(self.scratch, "none.png"),
                            "--right", "scene:right")

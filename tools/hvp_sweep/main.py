@@ -7,6 +7,7 @@ import json
 import os
 import shutil
 import sys
+import tempfile
 
 from . import SweepError
 from . import harris
@@ -94,12 +95,33 @@ def default_harris_vp():
     return built if os.access(built, os.X_OK) else shutil.which("harris-vp") or built
 
 
+def can_create_in(folder):
+    """Can a folder be made in `folder`? Tried, as harris-vp does: permissions do not say it for
+    root, nor for a read-only or virtual file system (/proc)."""
+    try:
+        os.rmdir(tempfile.mkdtemp(prefix=".hvp-sweep-probe-", dir=folder))
+        return True
+    except OSError:
+        return False
+
+
 def check_out(out):
+    """What may go wrong with --out, found without creating anything."""
     if os.path.exists(out):
         if not os.path.isdir(out):
             raise SweepError(f"--out {out}: exists and is not a folder")
         if os.listdir(out) and not os.path.exists(os.path.join(out, MARKER)):
             raise SweepError(f"--out {out}: folder is not empty and is not a sweep's (it has no {MARKER})")
+        if not can_create_in(out):
+            raise SweepError(f"--out {out}: folder cannot be written")
+        return
+    base = os.path.dirname(out)
+    while base != os.path.dirname(base) and not os.path.lexists(base):
+        base = os.path.dirname(base)
+    if not os.path.isdir(base):
+        raise SweepError(f"--out {out}: {base} is not a folder")
+    if not can_create_in(base):
+        raise SweepError(f"--out {out}: cannot be created ({base} cannot be written)")
 
 
 def check_plot_columns(s):
@@ -221,6 +243,11 @@ def main(argv=None):
     except SweepError as e:
         print(f"hvp-sweep: {e}", file=sys.stderr)
         return 2
+    except OSError as e:  # a file the sweep writes (disk full, a folder removed under it): one line, not a trace
+        where = f"{e.filename}: " if e.filename else ""
+        print(f"hvp-sweep: {where}{e.strerror or e} (the points done are kept: the same command resumes)",
+              file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         print("hvp-sweep: interrupted; the points done so far are kept, run the same command to resume",
               file=sys.stderr)
