@@ -304,6 +304,24 @@ TEST(hvp_plot, a_recording_without_a_finished_phase_is_refused_before_anything_i
     EXPECT_FALSE(fs::exists(plots));
 }
 
+// Options that do not go together, or that it does not know: one line and status 2, as a bad
+// recording; the text piped into a reader that stops early ends the tool without a trace.
+TEST(hvp_plot, wrong_options_are_one_line_and_a_closed_pipe_is_no_error) {
+    const fs::path db = scratch("options.db");
+    ASSERT_EQ(run_command(std::string(HARRIS_VP) + " --quiet --save-frames none --out " + scratch("options").string() +
+                          " --record " + db.string())
+                  .status,
+              0);
+    for (const char* args : {" --list --table", " --frames 2", " --frame two"}) {
+        const auto p = run_command(std::string(HVP_PLOT) + " " + db.string() + args);
+        EXPECT_EQ(p.status, 2) << args;
+        EXPECT_EQ(std::count(p.err.begin(), p.err.end(), '\n'), 1) << args << ": " << p.err;
+        EXPECT_EQ(p.err.rfind("hvp-plot: ", 0), 0u) << p.err;
+    }
+    const auto piped = run_command(std::string(HVP_PLOT) + " " + db.string() + " --list | head -c 0");
+    EXPECT_EQ(piped.err, "");
+}
+
 TEST(hvp_plot, what_is_not_a_recording_is_refused_with_one_line) {
     const fs::path text = scratch("not.db"), plots = scratch("none");
     hvp::testing::write_file(text, "not a database\n");
