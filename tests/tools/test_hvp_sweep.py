@@ -269,6 +269,11 @@ class BadSweepTest(unittest.TestCase):
             self.assertEqual(p.stderr, f"hvp-sweep: {message}\n")
         self.assertEqual(os.listdir(self.scratch), ["a_file"], "nothing made")
 
+    def test_output_piped_into_a_reader_that_stops_is_no_error(self):
+        p = subprocess.run(f"'{HVP_SWEEP}' --help | head -c 0", shell=True, capture_output=True, text=True,
+                           timeout=60)
+        self.assertEqual(p.stderr, "")
+
     def test_a_missing_input_is_found_before_anything_runs(self):
         err = self.refused("--grid", "board.clock_mhz=50", "--left", os.path.join(self.scratch, "none.png"),
                            "--right", "scene:right")

@@ -243,6 +243,9 @@ def main(argv=None):
     except SweepError as e:
         print(f"hvp-sweep: {e}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # its output piped into a reader that stopped (| head): quietly, as cat
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # Python's flush at exit
+        return 141
     except OSError as e:  # a file the sweep writes (disk full, a folder removed under it): one line, not a trace
         where = f"{e.filename}: " if e.filename else ""
         print(f"hvp-sweep: {where}{e.strerror or e} (the points done are kept: the same command resumes)",
