@@ -245,7 +245,7 @@ void settings::set_text(const std::string& name, const std::string& text, origin
         const auto dot = text.find('.');
         const bool plain = !text.empty() && text != "." && text.find_first_not_of("0123456789.") == std::string::npos &&
                            (dot == std::string::npos || text.find('.', dot + 1) == std::string::npos);
-        if (!plain) throw param_error(at + " is not a number in " + range_text(d));
+        if (!plain) throw param_error(at + " is not a decimal number in " + range_text(d));
         v = std::strtod(text.c_str(), nullptr);
         break;
     }

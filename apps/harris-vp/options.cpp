@@ -45,7 +45,7 @@ double real_number(const std::string& option, const std::string& text, double lo
     const auto dot = text.find('.');
     const bool plain = !text.empty() && text != "." && text.find_first_not_of("0123456789.") == std::string::npos &&
                        (dot == std::string::npos || text.find('.', dot + 1) == std::string::npos);
-    if (!plain) usage_error("--" + option + " " + text + " is not a number in " + range);
+    if (!plain) usage_error("--" + option + " " + text + " is not a decimal number in " + range);
     const double v = std::strtod(text.c_str(), nullptr);
     if (!(v >= lo && v <= hi)) usage_error("--" + option + " " + text + " is outside " + range);
     return v;

@@ -75,8 +75,8 @@ TEST(param_registry, reads_text_of_each_type) {
 TEST(param_registry, refuses_with_the_name_and_the_value_as_written) {
     const registry r = sample();
     settings s(r);
-    EXPECT_EQ(refusal(s, "board.clock_mhz", "1e2"), "board.clock_mhz=1e2 is not a number in 10..500");
-    EXPECT_EQ(refusal(s, "board.clock_mhz", "-50"), "board.clock_mhz=-50 is not a number in 10..500");
+    EXPECT_EQ(refusal(s, "board.clock_mhz", "1e2"), "board.clock_mhz=1e2 is not a decimal number in 10..500");
+    EXPECT_EQ(refusal(s, "board.clock_mhz", "-50"), "board.clock_mhz=-50 is not a decimal number in 10..500");
     EXPECT_EQ(refusal(s, "board.clock_mhz", "500.5"), "board.clock_mhz=500.5 is outside 10..500");
     EXPECT_EQ(refusal(s, "accel.sogp.depth", "0x10"), "accel.sogp.depth=0x10 is not a whole number in 1..64");
     EXPECT_EQ(refusal(s, "accel.sogp.depth", "2.0"), "accel.sogp.depth=2.0 is not a whole number in 1..64");

@@ -260,7 +260,7 @@ TEST(params, every_refusal_is_exit_2_and_one_line_before_anything_runs) {
     const std::pair<std::string, std::string> cases[] = {
         {"--set board.clok_mhz=1", "--set board.clok_mhz is not a parameter (did you mean board.clock_mhz?)"},
         {"--set board.clock_mhz", "--set board.clock_mhz is not NAME=VALUE"},
-        {"--set board.clock_mhz=abc", "--set board.clock_mhz=abc is not a number in 10..500"},
+        {"--set board.clock_mhz=abc", "--set board.clock_mhz=abc is not a decimal number in 10..500"},
         {"--set board.clock_mhz=1000", "--set board.clock_mhz=1000 is outside 10..500"},
         {"--set accel.sogp.depth=-1", "--set accel.sogp.depth=-1 is not a whole number in 1..64"},
         {"--set accel.sogp.depth=0", "--set accel.sogp.depth=0 is outside 1..64"},

@@ -233,7 +233,7 @@ class BadSweepTest(unittest.TestCase):
         err = self.refused("--grid", "accel.sogp.depth=abc,3")
         self.assertEqual(err, "hvp-sweep: harris-vp: --set accel.sogp.depth=abc is not a whole number in 1..64\n")
         err = self.refused("--grid", "board.clock_mhz=50,fast")
-        self.assertEqual(err, "hvp-sweep: harris-vp: --set board.clock_mhz=fast is not a number in 10..500\n")
+        self.assertEqual(err, "hvp-sweep: harris-vp: --set board.clock_mhz=fast is not a decimal number in 10..500\n")
 
     def test_an_unknown_key_of_a_sweep_file_is_named(self):
         path = os.path.join(self.scratch, "sweep.json")
