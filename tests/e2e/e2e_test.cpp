@@ -8,11 +8,17 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -268,6 +274,35 @@ TEST(e2e, window_shows_through_the_opencv_module_or_says_why_not) {
     EXPECT_EQ(unreachable.status, 2) << unreachable.err;
     EXPECT_EQ(unreachable.err, "harris-vp: --window: cannot open a window on DISPLAY=:97 (Qt cannot reach it)\n");
     EXPECT_TRUE(fs::exists(shown / "frame0000/left.png"));
+}
+
+// An X display that takes the connection and never answers (a TCP port that listens and is
+// never read: the kernel completes the handshake): the probe's child waits for the server's
+// reply, and the run is refused after the probe's 10 s, before --out is made.
+TEST(e2e, window_on_a_display_that_never_answers_is_refused_after_ten_seconds) {
+    const int server = socket(AF_INET, SOCK_STREAM, 0);
+    ASSERT_GE(server, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    int display = -1;
+    for (int n = 40; n < 100 && display < 0; ++n) {  // X display n listens on TCP port 6000 + n
+        a.sin_port = htons(uint16_t(6000 + n));
+        if (bind(server, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0) display = n;
+    }
+    ASSERT_GE(display, 0) << "no free port for a display";
+    ASSERT_EQ(listen(server, 4), 0);
+    const std::string where = "DISPLAY=127.0.0.1:" + std::to_string(display);
+    const fs::path out = scratch("window_silent");
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = run("env -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM " + where + " " + std::string(HARRIS_VP),
+                       "--window --out " + out.string());
+    const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    close(server);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err, "harris-vp: --window: no answer from " + where + " within 10 s\n");
+    EXPECT_GE(waited, 10.0) << "refused before the probe's time was up";
+    EXPECT_FALSE(fs::exists(out));
 }
 
 // The second Ctrl-C kills a run at once (the first stops it at the frame's end): the Qt
