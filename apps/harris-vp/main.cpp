@@ -38,6 +38,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 using namespace sc_core;
 
@@ -167,66 +168,10 @@ int sc_main(int argc, char** argv) {
     }
     outputs = std::make_unique<hvp::app::frame_outputs>(*out, o, board.dvi_encoder.name());
     outputs->set_rig(hvp::app::stereo_rig(*o.params), int(job.width), int(job.height));
-    std::unique_ptr<hvp::app::vcd_signals> signals;  // --trace's, beside the interrupt lines
-    board.accel.on_phase_start([&](uint32_t phase, uint32_t image) {
-        report.phase_started(clock_now(), snapshot(board.memory.stats()));
-        system->phase_started(clock_now());
-        if (timeline) timeline->phase_started(phase, image);
-        if (signals) signals->phase_started(phase, image);
-        if (recording) recording->phase_started(phase, image);
-    });
-    board.accel.on_phase_done([&](const hvp::phase_stats& st) {
-        report.phase_done(st, clock_now(), snapshot(board.memory.stats()));
-        system->phase_done(clock_now(), st.pixels);
-        if (timeline) timeline->phase_done(st);
-        if (signals) signals->phase_done();
-        if (recording) recording->phase_done(st);
-    });
-    board.stereo.on_run_start([&] {
-        report.stereo_started(clock_now());
-        if (timeline) timeline->stereo_started();
-        if (signals) signals->stereo_busy(true);
-        if (recording) recording->stereo_started();
-    });
-    board.stereo.on_run_done([&](const hvp::stereo_stats& st) {
-        report.stereo_done(st, clock_now());
-        if (timeline) timeline->stereo_done(st);
-        if (signals) signals->stereo_busy(false);
-        if (recording) recording->stereo_done(st);
-    });
-    // The accelerator's rows, the firmware's steps and the DDR2's commands reach their
-    // hooks only for those who ask for them: without, a run costs a null check each.
-    if (recording || o.timeline_rows)
-        board.accel.on_row([&](const hvp::row_span& r) {
-            if (recording) recording->row_done(r);
-            if (timeline) timeline->row_done(r);
-        });
-    if (timeline || recording || !o.trace.empty()) {
-        board.cpu.on_step([&](const std::string& name, bool begin) {
-            if (timeline) timeline->step(name, begin);
-            if (signals) signals->step(name, begin);
-            if (recording) recording->step(name, begin);
-        });
-        // The CMOD's and the display's work, from the firmware's command to the device's end.
-        board.cpu.on_work([&](const std::string& name, uint32_t frame) {
-            if (timeline) timeline->work_begins(name, frame);
-            if (signals) signals->work_begins(name);
-            if (recording) recording->work_begins(name, frame);
-        });
-        board.cmod.on_done([&](uint32_t done_bit) {
-            if (timeline) timeline->cmod_done(done_bit);
-            if (signals) signals->cmod_done(done_bit);
-            if (recording) recording->cmod_done(done_bit);
-        });
-        board.display.on_present_done([&](uint32_t tag, bool) {
-            if (timeline) timeline->present_done(tag);
-            if (recording) recording->present_done(tag);
-        });
-    }
     hvp::app::ddr2_fanout ddr2_watchers;
     if (recording) ddr2_watchers.add(recording.get());
-
     sc_trace_file* tf = nullptr;
+    std::unique_ptr<hvp::app::vcd_signals> signals;  // --trace's, beside the interrupt lines
     if (!o.trace.empty()) {
         std::string base = o.trace;
         if (base.size() > 4 && base.substr(base.size() - 4) == ".vcd") base.resize(base.size() - 4);
@@ -235,6 +180,54 @@ int sc_main(int argc, char** argv) {
             sc_trace(tf, *board.irq_lines[i], hvp::app::irq_line_names[i]);
         signals = std::make_unique<hvp::app::vcd_signals>(tf, board, window_ps);
         ddr2_watchers.add(&signals->ddr2_feed());
+    }
+    // The run's watchers, each told every event of the hooks below (run_observer.h).
+    std::vector<hvp::app::run_observer*> watchers;
+    for (hvp::app::run_observer* w :
+         {static_cast<hvp::app::run_observer*>(timeline.get()), static_cast<hvp::app::run_observer*>(recording.get()),
+          static_cast<hvp::app::run_observer*>(signals.get())})
+        if (w) watchers.push_back(w);
+    board.accel.on_phase_start([&](uint32_t phase, uint32_t image) {
+        report.phase_started(clock_now(), snapshot(board.memory.stats()));
+        system->phase_started(clock_now());
+        for (auto* w : watchers) w->phase_started(phase, image);
+    });
+    board.accel.on_phase_done([&](const hvp::phase_stats& st) {
+        report.phase_done(st, clock_now(), snapshot(board.memory.stats()));
+        system->phase_done(clock_now(), st.pixels);
+        for (auto* w : watchers) w->phase_done(st);
+    });
+    board.stereo.on_run_start([&] {
+        report.stereo_started(clock_now());
+        for (auto* w : watchers) w->stereo_started();
+    });
+    board.stereo.on_run_done([&](const hvp::stereo_stats& st) {
+        report.stereo_done(st, clock_now());
+        for (auto* w : watchers) w->stereo_done(st);
+    });
+    // The accelerator's rows, the firmware's steps and the devices' work reach their hooks
+    // only when someone watches them: without, a run costs a null check each.
+    std::vector<hvp::app::run_observer*> row_watchers;
+    for (auto* w : watchers)
+        if (w->wants_rows()) row_watchers.push_back(w);
+    if (!row_watchers.empty())
+        board.accel.on_row([&](const hvp::row_span& r) {
+            for (auto* w : row_watchers) w->row_done(r);
+        });
+    if (!watchers.empty()) {
+        board.cpu.on_step([&](const std::string& name, bool begin) {
+            for (auto* w : watchers) w->step(name, begin);
+        });
+        // The CMOD's and the display's work, from the firmware's command to the device's end.
+        board.cpu.on_work([&](const std::string& name, uint32_t frame) {
+            for (auto* w : watchers) w->work_begins(name, frame);
+        });
+        board.cmod.on_done([&](uint32_t done_bit) {
+            for (auto* w : watchers) w->cmod_done(done_bit);
+        });
+        board.display.on_present_done([&](uint32_t tag, bool) {
+            for (auto* w : watchers) w->present_done(tag);
+        });
     }
     if (!ddr2_watchers.empty()) board.memory.engine().set_observer(&ddr2_watchers);
 

@@ -15,6 +15,7 @@
 #include "bus.h"
 #include "ddr2_engine.h"
 #include "row_scheduler.h"
+#include "run_observer.h"
 #include "window_counters.h"
 
 #include <nlohmann/json.hpp>
@@ -31,7 +32,7 @@ struct stereo_stats;
 
 namespace hvp::app {
 
-class run_recording final : public hvp::bus_observer, public hvp::ddr2_observer {
+class run_recording final : public run_observer, public hvp::bus_observer, public hvp::ddr2_observer {
 public:
     struct run_facts {
         nlohmann::ordered_json config;      // report.json's "config": each parameter's value and origin
@@ -42,21 +43,21 @@ public:
     // the interrupt lines; the DDR2 engine's observer is main's to set (ddr2_fanout.h).
     // Throws std::runtime_error naming the problem.
     run_recording(const std::string& path, hvp::ml501_board& board, uint64_t window_ps, const run_facts& facts);
-    ~run_recording();
+    ~run_recording() override;
 
-    // The hooks main passes on: the firmware's steps, the accelerator's phases and rows.
-    void step(const std::string& name, bool begin);
-    // The pipelined firmware's captures, copies and presents (fw::hal::work_begins), until
-    // the CMOD's or the display's done hook: steps of their own, with no parent.
-    void work_begins(const std::string& name, uint32_t frame);
-    void cmod_done(uint32_t done_bit);
-    void present_done(uint32_t tag);
-    void phase_started(uint32_t phase, uint32_t image);
-    void row_done(const hvp::row_span& row);
-    void phase_done(const hvp::phase_stats& st);
-    // The stereo matcher's run: a row of stereo_runs.
-    void stereo_started();
-    void stereo_done(const hvp::stereo_stats& st);
+    // run_observer: the firmware's steps; the pipelined firmware's captures, copies and
+    // presents, steps of their own with no parent; the accelerator's phases and every row;
+    // the stereo matcher's runs, a row of stereo_runs each.
+    void step(const std::string& name, bool begin) override;
+    void work_begins(const std::string& name, uint32_t frame) override;
+    void cmod_done(uint32_t done_bit) override;
+    void present_done(uint32_t tag) override;
+    void phase_started(uint32_t phase, uint32_t image) override;
+    void row_done(const hvp::row_span& row) override;
+    bool wants_rows() const override { return true; }
+    void phase_done(const hvp::phase_stats& st) override;
+    void stereo_started() override;
+    void stereo_done(const hvp::stereo_stats& st) override;
     // A frame is done: its rows are committed (one SQL transaction a frame).
     void frame_done(uint64_t frame);
     // Closes what is open, writes the counters left, the run's end and the indexes;

@@ -248,6 +248,8 @@ void board_timeline::phase_started(uint32_t phase, uint32_t image) {
     s_->w.begin(accelerator, s_->phase, t);
 }
 
+bool board_timeline::wants_rows() const { return s_->rows; }
+
 void board_timeline::row_done(const hvp::row_span& r) {
     if (!s_->rows) return;
     const nlohmann::json args = {

@@ -12,6 +12,7 @@
 #pragma once
 
 #include "hvp/hw/memory_map.h"
+#include "run_observer.h"
 
 #include <cstdint>
 #include <cstdio>
@@ -78,25 +79,24 @@ private:
 // Hooks the writer to a board: the interrupt lines, and the firmware's steps and the
 // accelerator's phases, which main passes on from the controller's and the
 // accelerator's hooks.
-class board_timeline {
+class board_timeline final : public run_observer {
 public:
     // `rows`: a track of the accelerator's rows too (--timeline-rows), a slice each.
     board_timeline(const std::string& path, hvp::ml501_board& board, bool rows = false);
-    ~board_timeline();
-    void step(const std::string& name, bool begin);
-    // The pipelined firmware's captures, copies and presents (fw::hal::work_begins).
-    void work_begins(const std::string& name, uint32_t frame);
-    // The CMOD's and the display's done hooks: where their slices end.
-    void cmod_done(uint32_t done_bit);
-    void present_done(uint32_t tag);
-    void phase_started(uint32_t phase, uint32_t image);
-    // One of the phase's rows (the accelerator's on_row hook), when the timeline has rows.
-    void row_done(const hvp::row_span& row);
-    void phase_done(const hvp::phase_stats& st);
-    // The stereo matcher's run (its on_run_start / on_run_done hooks): a track of its own,
-    // named at its first run.
-    void stereo_started();
-    void stereo_done(const hvp::stereo_stats& st);
+    ~board_timeline() override;
+    void step(const std::string& name, bool begin) override;
+    void work_begins(const std::string& name, uint32_t frame) override;
+    // Where the CMOD's and the display's slices end.
+    void cmod_done(uint32_t done_bit) override;
+    void present_done(uint32_t tag) override;
+    void phase_started(uint32_t phase, uint32_t image) override;
+    // A slice of the rows' track, when the timeline has one.
+    void row_done(const hvp::row_span& row) override;
+    bool wants_rows() const override;
+    void phase_done(const hvp::phase_stats& st) override;
+    // The stereo matcher's runs: a track of their own, named at the first.
+    void stereo_started() override;
+    void stereo_done(const hvp::stereo_stats& st) override;
     // Writes the end of the file; returns its size in bytes.
     uint64_t finish();
 

@@ -90,16 +90,16 @@ void vcd_signals::phase_started(uint32_t phase, uint32_t image) {
     for (uint32_t m = 0; m < 3; ++m) module_busy_[m].write(phase == 3 || phase == m);
 }
 
-void vcd_signals::phase_done() {
+void vcd_signals::phase_done(const hvp::phase_stats&) {
     accel_busy_.write(false);
     for (auto& m : module_busy_) m.write(false);
 }
 
 void vcd_signals::step(const std::string& name, bool begin) {
-    if (begin) work_begins(name);
+    if (begin) work_begins(name, 0);  // the sequential firmware's capture and copies are its steps
 }
 
-void vcd_signals::work_begins(const std::string& name) {
+void vcd_signals::work_begins(const std::string& name, uint32_t) {
     if (name == "capture") show_cmod_state(true, blitting_);
     if (name.rfind("blit ", 0) == 0) show_cmod_state(capturing_, true);
 }

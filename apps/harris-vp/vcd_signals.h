@@ -5,6 +5,7 @@
 // waits on them, so no figure of the run changes). docs/observability.md lists them.
 #pragma once
 
+#include "run_observer.h"
 #include "window_counters.h"
 
 #include <systemc>
@@ -18,20 +19,20 @@ class ml501_board;
 
 namespace hvp::app {
 
-class vcd_signals {
+class vcd_signals final : public run_observer {
 public:
     vcd_signals(sc_core::sc_trace_file* tf, hvp::ml501_board& board, uint64_t window_ps);
-    void phase_started(uint32_t phase, uint32_t image);
-    void phase_done();
-    // The stereo matcher runs (its on_run_start) or is done (on_run_done).
-    void stereo_busy(bool busy) { stereo_busy_.write(busy); }
+    void phase_started(uint32_t phase, uint32_t image) override;
+    void phase_done(const hvp::phase_stats& st) override;
+    void stereo_started() override { stereo_busy_.write(true); }
+    void stereo_done(const hvp::stereo_stats&) override { stereo_busy_.write(false); }
     // A capture or a frame-buffer copy begins at the firmware's step of that name (the
     // sequential firmware) or its work_begins (the pipelined one) and ends at the CMOD's done
     // hook. The two can run at once in the pipelined firmware: cmod_capturing and
     // cmod_blitting show each, cmod_state the copy first.
-    void step(const std::string& name, bool begin);
-    void work_begins(const std::string& name);
-    void cmod_done(uint32_t done_bit);
+    void step(const std::string& name, bool begin) override;
+    void work_begins(const std::string& name, uint32_t frame) override;
+    void cmod_done(uint32_t done_bit) override;
     // What the bandwidth signals are made from: main makes it an observer of the DDR2 engine.
     hvp::ddr2_observer& ddr2_feed() { return feed_; }
 
