@@ -194,6 +194,32 @@ std::string registry::closest(const std::string& name) const {
     return best_d <= std::max<size_t>(2, name.size() / 3) ? best : "";
 }
 
+nlohmann::ordered_json registry::listing_json() const {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const auto& d : defs_) {
+        nlohmann::ordered_json p;
+        p["name"] = d.name;
+        p["type"] = type_name(d.type);
+        p["default"] = d.default_value;
+        if (d.type == param_type::integer || d.type == param_type::real) {
+            if (d.type == param_type::integer) {
+                p["min"] = uint64_t(d.lo);
+                p["max"] = uint64_t(d.hi);
+                p["step"] = d.step;
+            } else {
+                p["min"] = d.lo;
+                p["max"] = d.hi;
+            }
+        }
+        if (d.type == param_type::choice) p["choices"] = d.choices;
+        p["unit"] = d.unit;
+        p["description"] = d.description;
+        p["source"] = d.source;
+        list.push_back(std::move(p));
+    }
+    return list;
+}
+
 std::string registry::listing() const {
     size_t w[4] = {4, 4, 7, 5};
     for (const auto& d : defs_) {

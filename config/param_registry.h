@@ -49,6 +49,10 @@ public:
     // What --list-params prints: one line a parameter (name, type, default, unit,
     // range or choices, description, source), aligned.
     std::string listing() const;
+    // The same as a JSON array, one object a parameter, for programs: name, type (bool, int,
+    // real, choice), default, min / max (int and real) and step (int), choices (choice), unit,
+    // description, source.
+    nlohmann::ordered_json listing_json() const;
 
 private:
     std::vector<param_def> defs_;

@@ -143,7 +143,7 @@ options parse_options(int argc, char** argv) {
     std::string frames = std::to_string(o.frames), threshold = config::value_text(param("fw.threshold").default_value),
                 clock = config::value_text(param("board.clock_mhz").default_value), save = "all", config_file;
     std::vector<std::string> positional, sets;
-    bool list_params = false;
+    std::string list_params;  // "", "text" or "json"
     po::options_description d(
         "Usage: harris-vp [options]\n\n"
         "Runs the virtual ML501 board: two OV7720 sensors, DDR2 behind the MIG, the Harris\n"
@@ -188,8 +188,9 @@ options parse_options(int argc, char** argv) {
         "NAME=VALUE: set a parameter (repeatable; --list-params names them; docs/parameters.md)")(
         "config", po::value(&config_file),
         "FILE.json: parameters from a JSON object, flat {\"board.clock_mhz\": 50} or nested; --set and the "
-        "shorthands win")("list-params", po::bool_switch(&list_params),
-                          "list every parameter (name, type, default, range, what it does, source) and exit");
+        "shorthands win")("list-params", po::value(&list_params)->implicit_value("text"),
+                          "list every parameter (name, type, default, range, what it does, source) and exit; "
+                          "--list-params=json as a JSON array, for programs");
     po::options_description hidden;
     hidden.add_options()("positional", po::value(&positional));
     po::options_description all;
@@ -217,8 +218,14 @@ options parse_options(int argc, char** argv) {
     } catch (const po::error& e) {
         usage_error(std::string(e.what()) + " (see --help)");
     }
-    if (list_params) {
-        std::cout << board_params().listing();
+    if (!list_params.empty()) {
+        if (!positional.empty()) usage_error("unexpected argument '" + positional.front() + "' (see --help)");
+        if (list_params == "json")
+            std::cout << board_params().listing_json().dump(1) << "\n";
+        else if (list_params == "text")
+            std::cout << board_params().listing();
+        else
+            usage_error("--list-params=" + list_params + " is neither text nor json");
         std::exit(0);
     }
     if (!positional.empty())

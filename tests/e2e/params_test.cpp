@@ -99,6 +99,55 @@ TEST(params, list_params_names_every_parameter_the_report_records) {
     EXPECT_EQ(j["config"]["fw.threshold"]["value"], 1024);
 }
 
+// --list-params=json, for programs: the parameters of the text listing in its order, each with
+// the default a default run records, a range that holds it (on its step), its choices, unit,
+// description and source as the text has them. Another format is refused in one line.
+TEST(params, list_params_json_is_the_listing_with_the_defaults_a_run_records) {
+    const auto r = vp("--list-params=json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    const json list = json::parse(r.out);
+    ASSERT_TRUE(list.is_array());
+    const auto text = lines(vp("--list-params").out);
+    ASSERT_EQ(list.size() + 1, text.size()) << "one entry a listed line";
+    const json config = report("json_defaults", "--save-frames none")["config"];
+    EXPECT_EQ(list.size(), config.size());
+    for (size_t i = 0; i < list.size(); ++i) {
+        const json& p = list[i];
+        const std::string name = p.at("name");
+        std::istringstream line(text[i + 1]);
+        std::string listed_name, listed_type;
+        line >> listed_name >> listed_type;
+        EXPECT_EQ(name, listed_name) << "entry " << i;
+        EXPECT_EQ(p.at("type"), listed_type) << name;
+        EXPECT_NE(
+            text[i + 1].find(p.at("description").get<std::string>() + " [" + p.at("source").get<std::string>() + "]"),
+            std::string::npos)
+            << name;
+        ASSERT_TRUE(config.contains(name)) << name;
+        EXPECT_EQ(p.at("default"), config[name]["value"]) << name;
+        const std::string type = p.at("type");
+        if (type == "int") {
+            const uint64_t d = p["default"], lo = p.at("min"), hi = p.at("max"), step = p.at("step");
+            EXPECT_TRUE(lo <= d && d <= hi && (d - lo) % step == 0) << name;
+        } else if (type == "real") {
+            const double d = p["default"], lo = p.at("min"), hi = p.at("max");
+            EXPECT_TRUE(lo <= d && d <= hi) << name;
+        } else if (type == "choice") {
+            const auto& c = p.at("choices");
+            EXPECT_NE(std::find(c.begin(), c.end(), p["default"]), c.end()) << name;
+        } else {
+            EXPECT_EQ(type, "bool") << name;
+            EXPECT_TRUE(p["default"].is_boolean()) << name;
+        }
+        EXPECT_TRUE(p.at("unit").is_string()) << name;
+    }
+    const auto yaml = vp("--list-params=yaml");
+    EXPECT_EQ(yaml.status, 2);
+    EXPECT_EQ(yaml.err, "harris-vp: --list-params=yaml is neither text nor json\n");
+    EXPECT_EQ(yaml.out, "");
+}
+
 // docs/parameters.md's table is the listing a user reads without running the program: every
 // parameter --list-params names is a row of it with the same type and default, and no row names
 // a parameter that is not (a knob added or renamed without its documentation fails here).

@@ -11,11 +11,11 @@ from . import SweepError
 
 
 class Param:
-    """One line of `harris-vp --list-params`: enough to write a value as report.json does."""
+    """One entry of `harris-vp --list-params=json`: enough to write a value as report.json does."""
 
-    def __init__(self, name, kind, default, values):
-        self.name, self.kind, self.default_text = name, kind, default
-        self.choices = values.split("|") if kind == "choice" else []
+    def __init__(self, entry):
+        self.name, self.kind, self.default_value = entry["name"], entry["type"], entry["default"]
+        self.choices = entry.get("choices", [])
 
     def value(self, text):
         """The value report.json's `config` records for a valid --set text."""
@@ -30,22 +30,21 @@ class Param:
         return text
 
     def default(self):
-        return self.value(self.default_text)
+        return self.default_value
 
 
 def list_params(exe):
     """harris-vp's parameters by name, in its order."""
     try:
-        p = subprocess.run([exe, "--list-params"], capture_output=True, text=True, timeout=60)
+        p = subprocess.run([exe, "--list-params=json"], capture_output=True, text=True, timeout=60)
     except OSError as e:
         raise SweepError(f"--harris-vp {exe}: cannot be run ({e.strerror})")
     if p.returncode != 0:
-        raise SweepError(f"--harris-vp {exe}: --list-params exited with {p.returncode}")
-    params = {}
-    for line in p.stdout.splitlines()[1:]:  # the first line is the header
-        f = line.split()
-        if len(f) >= 4:
-            params[f[0]] = Param(f[0], f[1], f[2], f[3])
+        raise SweepError(f"--harris-vp {exe}: --list-params=json exited with {p.returncode}")
+    try:
+        params = {e["name"]: Param(e) for e in json.loads(p.stdout)}
+    except (ValueError, KeyError, TypeError) as e:
+        raise SweepError(f"--harris-vp {exe}: --list-params=json is not a list of parameters ({e})")
     if not params:
         raise SweepError(f"--harris-vp {exe}: --list-params listed no parameter")
     return params
