@@ -84,7 +84,7 @@ uint32_t system_report::dropped_before(std::size_t i) const {
 // exit alone a run keeping up with the sensors would show a hair above their rate, when the
 // first frame's phases took a few clocks longer than the last's.
 double system_report::fps() const {
-    if (frames_.size() < 2) return 0;
+    if (frames_.size() < 2) return std::nan("");  // a rate needs two frames: none is known
     const uint64_t captures = frames_.back().captured_ns - frames_.front().captured_ns;
     const uint64_t corners = frames_.back().corners_ns - frames_.front().corners_ns;
     const double span_s = double(std::max(captures, corners)) * 1e-9;
@@ -95,7 +95,7 @@ ojson system_report::json() const {
     ojson j;
     j["pipeline"] = pipeline_;
     j["sensor_fps"] = num(sensor_frame_ms_ > 0 ? 1000.0 / sensor_frame_ms_ : 0);
-    j["fps"] = num(fps());
+    j["fps"] = frames_.size() < 2 ? ojson(nullptr) : num(fps());
     uint64_t dropped = 0, fw_dropped = 0, overruns[2] = {0, 0};
     spread to_corners, to_display, processing_ms, occupancy;
     ojson per_frame = ojson::array();
@@ -169,9 +169,16 @@ std::string system_report::table() const {
                       s["max"].get<double>());
         return std::string(b);
     };
-    std::snprintf(line, sizeof line, "system (fw.pipeline=%s): %.2f stereo fps of the sensors' %.2f, %llu dropped\n",
-                  pipeline_.c_str(), j["fps"].get<double>(), j["sensor_fps"].get<double>(),
-                  (unsigned long long)j["frames_dropped"].get<uint64_t>());
+    if (j["fps"].is_null())  // one frame: no rate to give (the default run is one)
+        std::snprintf(line, sizeof line,
+                      "system (fw.pipeline=%s): stereo fps from --frames 2 on, the sensors' %.2f, %llu dropped\n",
+                      pipeline_.c_str(), j["sensor_fps"].get<double>(),
+                      (unsigned long long)j["frames_dropped"].get<uint64_t>());
+    else
+        std::snprintf(line, sizeof line,
+                      "system (fw.pipeline=%s): %.2f stereo fps of the sensors' %.2f, %llu dropped\n",
+                      pipeline_.c_str(), j["fps"].get<double>(), j["sensor_fps"].get<double>(),
+                      (unsigned long long)j["frames_dropped"].get<uint64_t>());
     o << line;
     std::snprintf(line, sizeof line, "latency ms (min/mean/max): capture to corners %s, capture to display %s\n",
                   mmm(j["latency_ms"]["capture_to_corners"]).c_str(),

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <filesystem>
 
 namespace fs = std::filesystem;
@@ -198,6 +199,34 @@ TEST_F(pipeline_test, capture_traffic_slows_the_phases_by_what_the_ddr2_says) {
     EXPECT_GT(db["bytes_written"].get<double>(), da["bytes_written"].get<double>()) << "capture writes during phases";
     EXPECT_GT(extra_cycles, 0) << "the capture's writes share the DDR2 with the phases";
     EXPECT_LE(extra_cycles / n, extra_busy + 1e-9);
+}
+
+// A frame rate needs two frames: a one-frame run (the README's first command) has none, in
+// report.json (null) and in the table, in both modes; from two frames on it is a number.
+TEST(pipeline, a_single_frame_has_no_frame_rate_and_two_have_one) {
+    for (const char* mode : {"sequential", "overlap"}) {
+        const fs::path out = scratch(std::string("rate_") + mode);
+        for (unsigned frames : {1u, 2u}) {
+            const auto r = hvp::testing::run_command("SC_COPYRIGHT_MESSAGE=DISABLE " + std::string(HARRIS_VP) +
+                                                     " --save-frames none --set fw.pipeline=" + mode + " --frames " +
+                                                     std::to_string(frames) + " --out " + out.string());
+            ASSERT_EQ(r.status, 0) << r.err;
+            const auto fps = nlohmann::json::parse(slurp(out / "report.json"))["system"]["fps"];
+            const std::string line = "system (fw.pipeline=" + std::string(mode) + "): ";
+            if (frames == 1) {
+                EXPECT_TRUE(fps.is_null()) << mode << ": " << fps;
+                EXPECT_NE(r.out.find(line + "stereo fps from --frames 2 on, the sensors' 30.01, 0 dropped\n"),
+                          std::string::npos)
+                    << r.out;
+            } else {
+                ASSERT_TRUE(fps.is_number()) << mode;
+                char want[64];
+                std::snprintf(want, sizeof want, "%.2f stereo fps", fps.get<double>());
+                EXPECT_GT(fps.get<double>(), 0) << mode;
+                EXPECT_NE(r.out.find(line + want), std::string::npos) << r.out;
+            }
+        }
+    }
 }
 
 }  // namespace
