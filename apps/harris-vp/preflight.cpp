@@ -305,7 +305,9 @@ checked_inputs preflight(const options& o) {
         const std::string opt = i ? "--right: " : "--left: ";
         check_regular_input(opt, *specs[i], o.frames);
         try {
-            sources[i] = hvp::open_frame_source(*specs[i]);
+            // Its first --frames frames: the pipelined firmware's sensors stream on after the
+            // last capture, and must show the last picture then, not read one the run never uses.
+            sources[i] = hvp::open_frame_source(*specs[i], o.frames);
         } catch (const std::exception& e) {
             usage_error(opt + e.what());
         }

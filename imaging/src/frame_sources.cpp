@@ -111,10 +111,12 @@ public:
         if (!std::ifstream(path).good()) throw frame_source_error(path + ": no such file or not readable");
         open();
         // Count by decoding: CAP_PROP_FRAME_COUNT is an estimate for some containers,
-        // and the frame count is a contract (asking past the end is an error).
+        // and the frame count is a contract (asking past the end is an error). Only as far
+        // as the frames asked for (and the first, which says it is a video at all): a long video
+        // is not decoded to its end before a short run.
         uint64_t n = 0;
         cv::Mat m;
-        while (cap_->read(m)) ++n;
+        while ((n == 0 || n < max_frames) && cap_->read(m)) ++n;
         if (n == 0) throw frame_source_error(path + ": not a video OpenCV can read (no frame decoded)");
         count_ = limit_frames(n, max_frames, what_);
         open();

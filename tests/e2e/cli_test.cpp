@@ -249,6 +249,28 @@ TEST(cli_refuses, any_unreadable_frame_of_a_folder_or_sequence_the_run_would_use
                    out);
 }
 
+// A folder with more pictures than the run uses: the pictures after the last it uses are never
+// read, in either firmware mode, on either side. The pipelined firmware's sensors stream on
+// after the last capture; they went on to the next picture, and a damaged one there stopped the
+// run at its frame 1.
+TEST(cli_accepts, a_folder_s_pictures_past_the_run_s_frames_are_not_read_in_either_mode) {
+    if (!have_data()) GTEST_SKIP() << "needs Debian's opencv-doc (scripts/setup.sh)";
+    const fs::path dir = scratch("longer_folder");
+    fs::create_directories(dir);
+    fs::copy_file(good_png("a.png"), dir / "a.png");
+    fs::copy_file(good_png("b.png"), dir / "b.png");
+    fs::copy_file(truncated_jpeg(), dir / "c.jpg");  // the third: unused at --frames 2
+    for (const char* mode : {"sequential", "overlap"})
+        for (const char* side : {"--left ", "--right "}) {
+            const fs::path out = scratch(std::string("longer_") + mode + "_" + (side[2] == 'l' ? "left" : "right"));
+            const auto r = vp(std::string("--quiet --save-frames none --frames 2 --set fw.pipeline=") + mode + " " +
+                              side + dir.string() + " --out " + out.string());
+            EXPECT_EQ(r.status, 0) << mode << " " << side << ": " << r.err;
+            EXPECT_EQ(r.err, "") << mode << " " << side;
+            EXPECT_EQ(nlohmann::json::parse(slurp(out / "report.json"))["frames_completed"], 2) << mode << " " << side;
+        }
+}
+
 TEST(cli_refuses, an_out_folder_that_cannot_be_used_and_creates_nothing) {
     const fs::path base = scratch("out_cases");
     fs::create_directories(base);
