@@ -95,7 +95,8 @@ ojson system_report::json() const {
     ojson j;
     j["pipeline"] = pipeline_;
     j["sensor_fps"] = num(sensor_frame_ms_ > 0 ? 1000.0 / sensor_frame_ms_ : 0);
-    j["fps"] = frames_.size() < 2 ? ojson(nullptr) : num(fps());
+    const double rate = fps();
+    j["fps"] = std::isnan(rate) ? ojson(nullptr) : num(rate);
     uint64_t dropped = 0, fw_dropped = 0, overruns[2] = {0, 0};
     spread to_corners, to_display, processing_ms, occupancy;
     ojson per_frame = ojson::array();
@@ -169,16 +170,10 @@ std::string system_report::table() const {
                       s["max"].get<double>());
         return std::string(b);
     };
-    if (j["fps"].is_null())  // one frame: no rate to give (the default run is one)
-        std::snprintf(line, sizeof line,
-                      "system (fw.pipeline=%s): stereo fps from --frames 2 on, the sensors' %.2f, %llu dropped\n",
-                      pipeline_.c_str(), j["sensor_fps"].get<double>(),
-                      (unsigned long long)j["frames_dropped"].get<uint64_t>());
-    else
-        std::snprintf(line, sizeof line,
-                      "system (fw.pipeline=%s): %.2f stereo fps of the sensors' %.2f, %llu dropped\n",
-                      pipeline_.c_str(), j["fps"].get<double>(), j["sensor_fps"].get<double>(),
-                      (unsigned long long)j["frames_dropped"].get<uint64_t>());
+    char rate[40] = "stereo fps from --frames 2 on,";  // one frame: no rate to give (the default run)
+    if (!j["fps"].is_null()) std::snprintf(rate, sizeof rate, "%.2f stereo fps of", j["fps"].get<double>());
+    std::snprintf(line, sizeof line, "system (fw.pipeline=%s): %s the sensors' %.2f, %llu dropped\n", pipeline_.c_str(),
+                  rate, j["sensor_fps"].get<double>(), (unsigned long long)j["frames_dropped"].get<uint64_t>());
     o << line;
     std::snprintf(line, sizeof line, "latency ms (min/mean/max): capture to corners %s, capture to display %s\n",
                   mmm(j["latency_ms"]["capture_to_corners"]).c_str(),
