@@ -35,6 +35,9 @@ void controller::access(tlm::tlm_command cmd, uint32_t addr, void* data, uint32_
     const bool memory = uint64_t(addr) - board::ddr2.base < board::ddr2.size && !debug;
     if (!memory) sync();
     tlm::tlm_generic_payload& tx = payload_.plain(cmd, addr, data, len);
+    // Running ahead, the controller asked after its last access that nothing is due up to
+    // ahead_ (below) and has done nothing others could see since: the MIG need not ask again.
+    if (ahead_ != SC_ZERO_TIME) payload_.no_activity_until(sc_core::sc_time_stamp() + ahead_);
     sc_time delay = ahead_ + clock_;  // the controller's own clock to issue the access
     bus->b_transport(tx, delay);
     ++accesses_;

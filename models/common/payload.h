@@ -4,6 +4,7 @@
 
 #include "direct_data.h"
 #include "paced_transfer.h"
+#include "time_order_horizon.h"
 
 #include <tlm>
 
@@ -43,6 +44,7 @@ public:
     ~thread_payload() {
         if (moved_on_) tx_.clear_extension(&moved_);
         if (paced_on_) tx_.clear_extension(&paced_);
+        if (horizon_on_) tx_.clear_extension(&horizon_);
     }
 
     // The payload for a plain transfer; `in_place`: data is the target's own bytes through
@@ -58,6 +60,7 @@ public:
             moved_on_ = in_place;
         }
         if (paced_on_ && !paced_.ready.empty()) paced_.ready.clear();
+        horizon_.known = false;
         return tx_;
     }
     // The pacing of the transfer plain() prepared (paced_transfer.h); its ready times apply
@@ -70,11 +73,23 @@ public:
         return paced_;
     }
 
+    // For the transfer plain() prepared: no other process has anything to do at or before
+    // `until` (time_order_horizon.h); the next plain() withdraws the claim.
+    void no_activity_until(const sc_core::sc_time& until) {
+        if (!horizon_on_) {
+            tx_.set_extension(&horizon_);
+            horizon_on_ = true;
+        }
+        horizon_.known = true;
+        horizon_.until = until;
+    }
+
 private:
     tlm::tlm_generic_payload tx_;
     direct_data moved_;
     paced_transfer paced_;
-    bool moved_on_ = false, paced_on_ = false;
+    time_order_horizon horizon_;
+    bool moved_on_ = false, paced_on_ = false, horizon_on_ = false;
 };
 
 }  // namespace hvp

@@ -83,6 +83,11 @@ void mig::keep_time_order(sc_core::sc_time& delay) {
     delay = at - sc_core::sc_time_stamp();
 }
 
+bool mig::initiator_knows_order(const tlm::tlm_generic_payload& tx, const sc_core::sc_time& delay) const {
+    const time_order_horizon* h = tx.get_extension<time_order_horizon>();
+    return h && h->covers(sc_core::sc_time_stamp() + delay, cfg_.sync_quantum);
+}
+
 sc_core::sc_time mig::at_ui_edge(const sc_core::sc_time& t) const {
     // At ratio 1 the memory clock is the user clock: its edges are already the user's.
     if (cfg_.clock_ratio == 1) return t;
@@ -92,7 +97,8 @@ sc_core::sc_time mig::at_ui_edge(const sc_core::sc_time& t) const {
 
 void mig::b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& delay) {
     if (!check_memory_access(tx, memory_.store().size(), msg_type, name(), false)) return;
-    if (delay > cfg_.sync_quantum && cfg_.sync_quantum != sc_core::SC_ZERO_TIME) keep_time_order(delay);
+    if (delay > cfg_.sync_quantum && cfg_.sync_quantum != sc_core::SC_ZERO_TIME && !initiator_knows_order(tx, delay))
+        keep_time_order(delay);
     const sc_core::sc_time now = sc_core::sc_time_stamp();
     // The command is taken at the user side's next clock edge (with a ratio above 1 the
     // memory clock has edges between those), then crosses into the memory clock.

@@ -43,6 +43,7 @@
 #pragma once
 
 #include "ddr2.h"
+#include "time_order_horizon.h"
 
 #include <systemc>
 #include <tlm>
@@ -162,6 +163,9 @@ private:
     uint64_t ready_clock(uint64_t arrival);  // arrival held back until phy_init_done
     // Holds the calling thread until its access is at most sync_quantum ahead (delay adjusted).
     void keep_time_order(sc_core::sc_time& delay);
+    // The initiator says (time_order_horizon.h) that nothing else is due before the access
+    // would be let go: keep_time_order() would serve it at once.
+    bool initiator_knows_order(const tlm::tlm_generic_payload& tx, const sc_core::sc_time& delay) const;
     // `t` rounded up to the next user-side (controller) clock edge: what the user sees.
     sc_core::sc_time at_ui_edge(const sc_core::sc_time& t) const;
     unsigned words_per_burst() const { return cfg_.burst_length / 2; }

@@ -6,6 +6,7 @@
 // read CAS to precharge BL/2 + max(tRTP, 2) - 2 = 2.
 #include "bus.h"
 #include "mig.h"
+#include "payload.h"
 #include "sc_testing.h"
 #include "tlm_bench.h"
 
@@ -46,15 +47,33 @@ struct two_initiators : sc_module {
         served.emplace_back(tag, done);
         return done;
     }
-    // At time 0 `far` books a read of row 0 arriving at 600; `near`, at time 200 (by the
-    // kernel's clock, so its call comes after far's), reads row 1 of the same bank at once.
-    void run_both() {
+    // The same read through a thread_payload claiming that nothing else is due at or before
+    // `until` clocks (time_order_horizon.h).
+    uint64_t read_claiming(hvp::testing::initiator& who, char tag, uint64_t addr, uint64_t ahead, uint64_t until) {
+        std::vector<uint8_t> buf(32);
+        hvp::thread_payload p;
+        tlm::tlm_generic_payload& tx = p.plain(tlm::TLM_READ_COMMAND, addr, buf.data(), 32);
+        p.no_activity_until(clk * double(until));
+        sc_time delay = clk * double(ahead);
+        who.out->b_transport(tx, delay);
+        EXPECT_TRUE(tx.is_response_ok());
+        const uint64_t done = static_cast<uint64_t>((sc_time_stamp() + delay) / clk);
+        served.emplace_back(tag, done);
+        return done;
+    }
+    // At time 0 `far` books a read of row 0 arriving at 600 (claiming, with `claim`, that
+    // nothing is due up to that clock); `near`, at time 200 (by the kernel's clock, so its
+    // call comes after far's), reads row 1 of the same bank at once.
+    void run_both(int64_t claim = -1) {
         hvp::testing::run([&] {
             sc_spawn([&] {
                 wait(clk * 200.0);
                 read(near, 'n', ROW1, 0);
             });
-            read(far, 'f', 0, 600);
+            if (claim < 0)
+                read(far, 'f', 0, 600);
+            else
+                read_claiming(far, 'f', 0, 600, uint64_t(claim));
             wait(clk * 1000.0);  // both done
         });
     }
@@ -88,6 +107,37 @@ TEST(mig_time_order, with_no_quantum_calls_are_served_in_call_order) {
     EXPECT_EQ(b.served[1], std::make_pair('n', uint64_t(613)));
     EXPECT_EQ(b.mig.stats().syncs, 0u);
     EXPECT_EQ(b.mig.memory_stats().clocks.queue, 604u - 200u);
+}
+
+// With far's read claiming that nothing is due up to `claim`: the order and clocks served, and
+// the holds.
+std::vector<std::pair<char, uint64_t>> served_with_claim(uint64_t claim, uint64_t& holds) {
+    two_initiators b("b", clk * 100.0);
+    b.run_both(int64_t(claim));
+    holds = b.mig.stats().syncs;
+    return b.served;
+}
+
+TEST(mig_time_order, an_initiators_claim_that_nothing_is_due_stands_for_the_mig_asking) {
+    // The controller asks SystemC after each DDR2 access whether anything else is due, and says
+    // what it found on its next one (time_order_horizon.h), so that the MIG need not ask again.
+    // The MIG takes the claim as it is: here it is false (near's read is due at 200), and far's
+    // read is served at once, as in call order (the case above: far 607, near 613).
+    uint64_t holds = 0;
+    const auto served = served_with_claim(500, holds);  // covers the access: 500 + the quantum 100 >= 600
+    const std::vector<std::pair<char, uint64_t>> call_order{{'f', 607}, {'n', 613}};
+    EXPECT_EQ(served, call_order);
+    EXPECT_EQ(holds, 0u);
+}
+
+TEST(mig_time_order, a_claim_short_of_the_access_leaves_the_mig_to_ask) {
+    // 499 + 100 < 600: the claim does not reach the clock far's read would be let go at, so the
+    // MIG asks itself, finds near due, and holds far back (the first case: near 207, far 609).
+    uint64_t holds = 0;
+    const auto served = served_with_claim(499, holds);
+    const std::vector<std::pair<char, uint64_t>> time_order{{'n', 207}, {'f', 609}};
+    EXPECT_EQ(served, time_order);
+    EXPECT_EQ(holds, 1u);
 }
 
 TEST(mig_time_order, a_lone_initiator_held_back_sees_the_clocks_of_call_order) {
