@@ -54,17 +54,28 @@ std::vector<std::string> files_of(const std::string& spec, uint64_t frames) {
     return files;
 }
 
-uint64_t fnv1a64_file(const std::string& path, uint64_t h) {
+uint64_t fnv1a64_file(const std::string& path, uint64_t h, uint64_t* also) {
     std::ifstream f(path, std::ios::binary);
     if (!f) throw std::runtime_error(path + ": cannot be read");
     char buf[1 << 16];
+    uint64_t a = also ? *also : 0;
+    constexpr uint64_t prime = 0x100000001b3ull;
     while (f.read(buf, sizeof buf) || f.gcount() > 0) {
-        for (std::streamsize i = 0; i < f.gcount(); ++i) {
-            h ^= static_cast<unsigned char>(buf[i]);
-            h *= 0x100000001b3ull;
+        const std::streamsize n = f.gcount();
+        // Both hashes in one pass: the file is read once, and the two multiplications a byte
+        // do not wait for each other.
+        if (also) {
+            for (std::streamsize i = 0; i < n; ++i) {
+                const auto c = static_cast<unsigned char>(buf[i]);
+                h = (h ^ c) * prime;
+                a = (a ^ c) * prime;
+            }
+        } else {
+            for (std::streamsize i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(buf[i])) * prime;
         }
         if (!f) break;
     }
+    if (also) *also = a;
     return h;
 }
 
@@ -75,11 +86,10 @@ nlohmann::ordered_json describe_input(const std::string& spec, uint64_t frames) 
         j["scene"] = spec == "scene" ? "scene:left" : spec;  // built in: its name is its content
         return j;
     }
-    uint64_t all = 0xcbf29ce484222325ull;
+    uint64_t all = fnv1a64_basis;
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
     for (const auto& file : files_of(spec, frames)) {
-        list.push_back({{"path", file}, {"fnv1a64", hex(fnv1a64_file(file))}});
-        all = fnv1a64_file(file, all);
+        list.push_back({{"path", file}, {"fnv1a64", hex(fnv1a64_file(file, fnv1a64_basis, &all))}});
     }
     j["files"] = list;
     j["fnv1a64"] = hex(all);

@@ -17,9 +17,11 @@ namespace hvp::app {
 // scene's name is no file: callers tell it apart first. Reads no file.
 std::vector<std::string> files_of(const std::string& spec, uint64_t frames);
 
-// FNV-1a, 64 bits, of a file's bytes (the offset basis for an empty file); throws
-// std::runtime_error when the file cannot be read.
-uint64_t fnv1a64_file(const std::string& path, uint64_t h = 0xcbf29ce484222325ull);
+constexpr uint64_t fnv1a64_basis = 0xcbf29ce484222325ull;  // FNV-1a's offset basis: the hash of no bytes
+// FNV-1a, 64 bits, of a file's bytes, continuing from `h` (the basis: the file's own hash);
+// with `also`, *also continues over the same bytes too (a hash of several files in one pass).
+// Throws std::runtime_error when the file cannot be read.
+uint64_t fnv1a64_file(const std::string& path, uint64_t h = fnv1a64_basis, uint64_t* also = nullptr);
 
 // {"spec": ..., "files": [{"path", "fnv1a64"}], "fnv1a64": the hash of all their bytes in
 // order} for files, a folder (its pictures in name order) and a numbered sequence (the

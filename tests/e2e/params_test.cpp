@@ -403,6 +403,24 @@ TEST(params, report_names_the_build_and_hashes_the_inputs) {
     EXPECT_EQ(b["provenance"]["inputs"]["left"]["fnv1a64"], fnv1a64(slurp(pic)));
 }
 
+TEST(params, a_sequence_is_hashed_file_by_file_and_as_one) {
+    // Each file's own hash, and the spec's over all their bytes in order (both from one read of
+    // each file), for a two-picture sequence whose pictures differ.
+    const fs::path dir = scratch("seq_hash");
+    fs::create_directories(dir);
+    const fs::path first = dir / "shot_0.png", second = dir / "shot_1.png";
+    cv::imwrite(first.string(), cv::Mat(480, 640, CV_8UC3, cv::Scalar(10, 120, 200)));
+    cv::imwrite(second.string(), cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 20, 60)));
+    const std::string spec = (dir / "shot_%d.png").string();
+    const json r = report("seq_hash_run", "--frames 2 --left " + spec);
+    const json& left = r["provenance"]["inputs"]["left"];
+    ASSERT_EQ(left["files"].size(), 2u);
+    EXPECT_EQ(left["files"][0], json({{"path", first.string()}, {"fnv1a64", fnv1a64(slurp(first))}}));
+    EXPECT_EQ(left["files"][1], json({{"path", second.string()}, {"fnv1a64", fnv1a64(slurp(second))}}));
+    EXPECT_EQ(left["fnv1a64"], fnv1a64(slurp(first) + slurp(second)));
+    EXPECT_NE(left["fnv1a64"], left["files"][0]["fnv1a64"]);
+}
+
 }  // namespace
 
 // A slower sensor clock without a longer capture timeout is told before the run, as a warning
