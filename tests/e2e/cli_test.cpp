@@ -11,8 +11,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <sstream>
+
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -209,6 +212,58 @@ TEST(cli_refuses, options_that_are_wrong_echoing_them_as_written) {
     fs::create_directories(scratch("a_folder.vcd"));
     for (const auto& c : cases) expect_refused(c, out);
     EXPECT_FALSE(fs::exists(scratch("no_such_dir")));
+}
+
+// harris-vp as a user whom file permissions bind. The suite usually runs as root, which
+// passes every permission check (CAP_DAC_OVERRIDE); so root runs it with those capabilities
+// dropped from its bounding set (util-linux's setpriv), which the exec then takes away.
+// Empty when that cannot be done (root without CAP_SETPCAP).
+std::string as_bound_by_permissions() {
+    if (::geteuid() != 0) return " ";
+    const std::string drop = "setpriv --bounding-set -dac_override,-dac_read_search ";
+    return hvp::testing::run_command(drop + "true").status == 0 ? drop : "";
+}
+
+TEST(cli_refuses, outputs_where_permissions_forbid_writing) {
+    const std::string prefix = as_bound_by_permissions();
+    if (prefix.empty()) GTEST_SKIP() << "root without CAP_SETPCAP: permissions cannot be made to apply";
+    // A folder nobody may write, holding a recording of an earlier run, and a read-only file.
+    const fs::path ro = scratch("perm_ro"), rw = scratch("perm_rw"), out = scratch("perm_out");
+    fs::create_directories(ro);
+    fs::create_directories(rw);
+    { std::ofstream(ro / "run.db") << "an earlier recording"; }
+    { std::ofstream(rw / "old.vcd") << "an earlier trace"; }
+    fs::permissions(rw / "old.vcd", fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+    fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read | fs::perms::group_exec |
+                            fs::perms::others_read | fs::perms::others_exec);
+    const std::string r = ro.string();
+    const refusal cases[] = {
+        {"--record " + r + "/run.db",
+         "--record " + r + "/run.db: its folder cannot be written (the recording replaces the file)"},
+        {"--record " + r + "/new.db", "--record " + r + "/new.db: cannot be created (" + r + " cannot be written)"},
+        {"--trace " + r + "/t.vcd", "--trace " + r + "/t.vcd: cannot be created (" + r + " cannot be written)"},
+        {"--timeline " + r + "/t.json", "--timeline " + r + "/t.json: cannot be created (" + r + " cannot be written)"},
+        {"--trace " + (rw / "old.vcd").string(), "--trace " + (rw / "old.vcd").string() + ": file cannot be written"},
+    };
+    for (const auto& c : cases) {
+        const auto res = hvp::testing::run_command(prefix + "env SC_COPYRIGHT_MESSAGE=DISABLE " + HARRIS_VP + " " +
+                                                   c.args + " --out " + out.string());
+        EXPECT_EQ(res.status, 2) << c.args << ": " << res.err;
+        EXPECT_EQ(res.err, "harris-vp: " + c.message + "\n") << c.args;
+        EXPECT_FALSE(fs::exists(out)) << c.args << ": " << out << " was created";
+    }
+    for (const auto& [args, message] :
+         {std::pair{"--out " + r + "/out", "--out " + r + "/out: cannot be created (" + r + " cannot be written)"},
+          std::pair{"--out " + r, "--out " + r + ": folder cannot be written"}}) {
+        const auto res =
+            hvp::testing::run_command(prefix + "env SC_COPYRIGHT_MESSAGE=DISABLE " + HARRIS_VP + " " + args);
+        EXPECT_EQ(res.status, 2) << args << ": " << res.err;
+        EXPECT_EQ(res.err, "harris-vp: " + message + "\n") << args;
+    }
+    EXPECT_EQ(slurp(ro / "run.db"), "an earlier recording");  // nothing replaced or added
+    EXPECT_EQ(slurp(rw / "old.vcd"), "an earlier trace");
+    EXPECT_EQ(std::distance(fs::directory_iterator(ro), fs::directory_iterator()), 1);
+    fs::permissions(ro, fs::perms::owner_write, std::filesystem::perm_options::add);  // for the scratch clean-up
 }
 
 TEST(cli_refuses, a_truncated_or_corrupt_picture) {
