@@ -248,6 +248,12 @@ int sc_main(int argc, char** argv) {
         failure = hvp::app::simulation_error();
         failure_printed = true;
     }
+    // The recording's database could not be written (a full disk): that stopped the run, and
+    // the line names the file, not the exception SystemC saw.
+    if (recording && !recording->failure().empty()) {
+        failure = "--record " + o.record + ": " + recording->failure();
+        failure_printed = false;
+    }
     // The refreshes of the run's idle end, after the last transfer, into the totals and the
     // recording: those due by the last memory clock at or before the run's end.
     {

@@ -9,9 +9,15 @@
 #include <systemc>
 
 #include <algorithm>
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <filesystem>
+#include <functional>
 #include <iterator>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 #include <type_traits>
 #include <vector>
 
@@ -112,15 +118,103 @@ private:
     sqlite3* db_ = nullptr;
 };
 
+// The recording's SQLite work on a thread of its own: SQLite is some 60 % of a recorded run's
+// time (docs/observability.md), and the machine's other core is mostly idle in a run. The
+// simulation's thread hands it jobs (a batch of rows to insert, a COMMIT) in order and goes on;
+// one thread runs them in that order, so every table gets its rows in the order they were made.
+// At most `depth` jobs wait: a writer that falls behind holds the simulation back rather than
+// hold the run's rows in memory. A job that fails (SQLite: the disk is full) stops the writer;
+// the next job handed over, or drain(), throws its error on the simulation's thread.
+class db_writer {
+public:
+    db_writer() : thread_([this] { loop(); }) {}
+    ~db_writer() {
+        {
+            std::lock_guard<std::mutex> l(m_);
+            stop_ = true;
+        }
+        changed_.notify_all();
+        thread_.join();  // runs what is queued first: the statements it uses are still there
+    }
+    db_writer(const db_writer&) = delete;
+    db_writer& operator=(const db_writer&) = delete;
+
+    void run(std::function<void()> job) {
+        std::unique_lock<std::mutex> l(m_);
+        changed_.wait(l, [&] { return failure_ || jobs_.size() < depth; });
+        if (failure_) std::rethrow_exception(failure_);
+        jobs_.push_back(std::move(job));
+        l.unlock();
+        changed_.notify_all();
+    }
+    // What a failed job threw (its what()), or empty.
+    std::string failure() {
+        std::lock_guard<std::mutex> l(m_);
+        if (!failure_) return "";
+        try {
+            std::rethrow_exception(failure_);
+        } catch (const std::exception& e) {
+            return e.what();
+        } catch (...) {
+            return "unknown error";
+        }
+    }
+    // Returns once every job handed over has run; throws the error of one that failed.
+    void drain() {
+        std::unique_lock<std::mutex> l(m_);
+        changed_.wait(l, [&] { return failure_ || (jobs_.empty() && !busy_); });
+        if (failure_) std::rethrow_exception(failure_);
+    }
+
+private:
+    static constexpr std::size_t depth = 256;
+    void loop() {
+        std::unique_lock<std::mutex> l(m_);
+        for (;;) {
+            changed_.wait(l, [&] { return stop_ || !jobs_.empty(); });
+            if (jobs_.empty() || failure_) {
+                if (stop_) return;
+                jobs_.clear();  // after a failure nothing more goes in
+                continue;
+            }
+            std::function<void()> job = std::move(jobs_.front());
+            jobs_.pop_front();
+            busy_ = true;
+            l.unlock();
+            changed_.notify_all();
+            std::exception_ptr failed;
+            try {
+                job();
+            } catch (...) {
+                failed = std::current_exception();
+            }
+            l.lock();
+            busy_ = false;
+            if (failed && !failure_) failure_ = failed;
+            changed_.notify_all();
+        }
+    }
+
+    std::mutex m_;
+    std::condition_variable changed_;
+    std::deque<std::function<void()>> jobs_;
+    bool stop_ = false, busy_ = false;
+    std::exception_ptr failure_;
+    std::thread thread_;  // last: started once the rest is there
+};
+
 // A prepared INSERT: bind the columns in order with add(), then insert(). With `batch` above 1
 // the rows are kept and go in `batch` at a time, as one INSERT of that many rows: SQLite runs a
 // statement's program once a row either way, but stepping and resetting it once a batch takes
 // the bulk tables (transactions, DDR2 transfers and commands: some 60,000 rows a stereo frame)
 // from ~2.9 to ~1.8 us a row. flush() puts in the rows kept; the owner calls it before each
-// COMMIT, so that every commit holds every row inserted before it, as without batching.
+// COMMIT, so that every commit holds every row inserted before it, as without batching. With a
+// writer, the rows go in on the writer's thread (db_writer): the statement's SQLite handle is then
+// the writer's alone, the kept rows the caller's.
 class statement {
 public:
-    statement(database& db, const char* sql, unsigned batch = 1) : db_(db.handle()), batch_(batch) {
+    statement(database& db, const char* sql, unsigned batch = 1, db_writer* writer = nullptr)
+        : db_(db.handle()), batch_(batch), writer_(writer) {
         one_ = prepare(sql);
         cols_ = sqlite3_bind_parameter_count(one_);
         if (batch_ > 1) {
@@ -129,8 +223,10 @@ public:
             std::string many = single;
             for (unsigned k = 1; k < batch_; ++k) many += "," + tuple;
             many_ = prepare(many.c_str());
-            kept_.resize(std::size_t(batch_) * cols_);
         }
+        // With a writer, several batches go over at once: a hand-over costs a wake-up of its thread.
+        keep_rows_ = writer_ ? batch_ * (batch_ > 1 ? batches_a_job : 1) : batch_;
+        kept_.resize(std::size_t(keep_rows_) * cols_);
     }
     ~statement() {
         sqlite3_finalize(one_);
@@ -140,44 +236,19 @@ public:
     statement& operator=(const statement&) = delete;
     template <typename T, std::enable_if_t<std::is_integral_v<T>, int> = 0>
     statement& add(T v) {
-        if (many_) return keep().set_int(int64_t(v)), *this;
-        sqlite3_bind_int64(one_, ++n_, int64_t(v));
-        return *this;
+        return keep().set_int(int64_t(v)), *this;
     }
-    statement& add(double v) {
-        if (many_) return keep().set_real(v), *this;
-        sqlite3_bind_double(one_, ++n_, v);
-        return *this;
-    }
-    statement& add(const std::string& v) {
-        if (many_) return keep().set_text(v), *this;
-        sqlite3_bind_text(one_, ++n_, v.data(), int(v.size()), SQLITE_TRANSIENT);
-        return *this;
-    }
-    statement& add(const char* v) {  // static text: not copied
-        if (many_) return keep().set_static(v), *this;
-        sqlite3_bind_text(one_, ++n_, v, -1, SQLITE_STATIC);
-        return *this;
-    }
-    statement& null() {
-        if (many_) return keep().set_null(), *this;
-        sqlite3_bind_null(one_, ++n_);
-        return *this;
-    }
+    statement& add(double v) { return keep().set_real(v), *this; }
+    statement& add(const std::string& v) { return keep().set_text(v), *this; }
+    statement& add(const char* v) { return keep().set_static(v), *this; }  // static text: not copied
+    statement& null() { return keep().set_null(), *this; }
     void insert() {
-        if (!many_) return step(one_);
-        if (++rows_ < batch_) return;
-        for (int k = 0; k < n_; ++k) kept_[std::size_t(k)].bind(many_, k + 1);
-        rows_ = 0;
-        step(many_);
+        n_ = 0;
+        if (++rows_ == keep_rows_) put();
     }
-    // The rows kept so far, one at a time.
+    // The rows kept so far.
     void flush() {
-        for (unsigned r = 0; r < rows_; ++r) {
-            for (int c = 0; c < cols_; ++c) kept_[std::size_t(r) * cols_ + c].bind(one_, c + 1);
-            step(one_);
-        }
-        rows_ = 0;
+        if (rows_) put();
     }
 
 private:
@@ -208,19 +279,36 @@ private:
             throw std::runtime_error(std::string("SQLite: ") + sqlite3_errmsg(db_));
         return st;
     }
-    value& keep() { return kept_[std::size_t(n_++)]; }
-    void step(sqlite3_stmt* st) {
-        const int rc = sqlite3_step(st);
-        sqlite3_reset(st);
-        n_ = 0;
-        if (rc != SQLITE_DONE) throw std::runtime_error(std::string("SQLite: ") + sqlite3_errmsg(db_));
+    value& keep() { return kept_[std::size_t(rows_) * cols_ + std::size_t(n_++)]; }
+    // The kept rows into the database: `batch_` at a time, the rest one by one.
+    void put() {
+        const unsigned rows = rows_, full = batch_ > 1 ? rows / batch_ * batch_ : 0;
+        rows_ = 0;
+        auto run = [db = db_, one = one_, many = many_, batch = batch_, cols = unsigned(cols_), rows,
+                    full](const std::vector<value>& v) {
+            for (unsigned r = 0; r < rows;) {
+                const unsigned per = r < full ? batch : 1;
+                sqlite3_stmt* st = r < full ? many : one;
+                for (unsigned k = 0; k < per * cols; ++k) v[std::size_t(r) * cols + k].bind(st, int(k) + 1);
+                const int rc = sqlite3_step(st);
+                sqlite3_reset(st);
+                if (rc != SQLITE_DONE) throw std::runtime_error(std::string("SQLite: ") + sqlite3_errmsg(db));
+                r += per;
+            }
+        };
+        if (!writer_) return run(kept_);
+        std::vector<value> rows_kept(kept_.size());
+        rows_kept.swap(kept_);
+        writer_->run([run, v = std::move(rows_kept)] { run(v); });
     }
+    static constexpr unsigned batches_a_job = 8;
 
     sqlite3* db_;
     sqlite3_stmt *one_ = nullptr, *many_ = nullptr;
-    unsigned batch_, rows_ = 0;
+    unsigned batch_, keep_rows_ = 1, rows_ = 0;
     int cols_ = 0, n_ = 0;
     std::vector<value> kept_;
+    db_writer* writer_;
 };
 
 // The counters a transfer added (after minus before).
@@ -297,6 +385,9 @@ struct run_recording::state {
     uint32_t phase = 0, image = 0;
     uint64_t phase_begin = 0, stereo_begin = 0;
     bool irq_high[hvp::board::IRQ_COUNT] = {};
+    // Runs the statements above (their jobs use them): the last member, so that it is joined
+    // (what was handed over run) before they go.
+    db_writer writer;
 
     state(const std::string& p, hvp::ml501_board& b, uint64_t window_ps)
         : board(b),
@@ -305,15 +396,15 @@ struct run_recording::state {
           created(create(db)),
           clock_ps(ps_of(b.clock_period())),
           tck_ps(b.memory.engine().clocks().tck_ps),
-          tx_row(db, "INSERT INTO transactions VALUES (?,?,?,?,?,?,?,?,?)", bulk),
-          ddr2_row(db, "INSERT INTO ddr2_transfers VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)", bulk),
-          command_row(db, "INSERT INTO ddr2_commands VALUES (?,?,?,?,?,?)", bulk),
-          step_row(db, "INSERT INTO steps VALUES (?,?,?,?,?,?)"),
-          phase_row(db, "INSERT INTO phases VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)"),
-          accel_row(db, "INSERT INTO accel_rows VALUES (?,?,?,?,?,?,?,?)", bulk),
-          stereo_row(db, "INSERT INTO stereo_runs VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?)"),
-          irq_row(db, "INSERT INTO interrupts VALUES (?,?,?)"),
-          window_row(db, "INSERT INTO windows VALUES (?,?,?,?,?,?,?,?,?,?,?)", bulk),
+          tx_row(db, "INSERT INTO transactions VALUES (?,?,?,?,?,?,?,?,?)", bulk, &writer),
+          ddr2_row(db, "INSERT INTO ddr2_transfers VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)", bulk, &writer),
+          command_row(db, "INSERT INTO ddr2_commands VALUES (?,?,?,?,?,?)", bulk, &writer),
+          step_row(db, "INSERT INTO steps VALUES (?,?,?,?,?,?)", 1, &writer),
+          phase_row(db, "INSERT INTO phases VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)", 1, &writer),
+          accel_row(db, "INSERT INTO accel_rows VALUES (?,?,?,?,?,?,?,?)", bulk, &writer),
+          stereo_row(db, "INSERT INTO stereo_runs VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?)", 1, &writer),
+          irq_row(db, "INSERT INTO interrupts VALUES (?,?,?)", 1, &writer),
+          window_row(db, "INSERT INTO windows VALUES (?,?,?,?,?,?,?,?,?,?,?)", bulk, &writer),
           windows(window_ps),
           feed(b.memory.engine(), windows),
           last_ddr2(b.memory.stats()) {}
@@ -525,8 +616,10 @@ void run_recording::stereo_done(const hvp::stereo_stats& r) {
 void run_recording::frame_done(uint64_t) {
     s_->write_windows(now_ps(), false);
     s_->flush_rows();
-    s_->db.exec("COMMIT; BEGIN");
+    s_->writer.run([db = &s_->db] { db->exec("COMMIT; BEGIN"); });
 }
+
+std::string run_recording::failure() const { return s_ ? s_->writer.failure() : ""; }
 
 uint64_t run_recording::finish(uint64_t frames_done) {
     auto& st = *s_;
@@ -534,11 +627,12 @@ uint64_t run_recording::finish(uint64_t frames_done) {
     while (!st.steps.empty()) step(st.steps.back().name, false);  // a run stopped inside a step
     for (int k = 0; k < 3; ++k) st.end_work(k, t);                // or with a device's work under way
     st.write_windows(t, true);
+    st.flush_rows();
+    st.writer.drain();  // the connection is this thread's again
     statement info(st.db, "INSERT INTO run_info VALUES (?,?)");
     info.add("frames_done").add(frames_done).insert();
     info.add("end_ps").add(t).insert();
     info.add("transactions").add(st.transactions).insert();
-    st.flush_rows();
     st.db.exec("COMMIT");
     st.db.exec(indexes);
     st.board.system_bus.set_observer(nullptr);

@@ -63,6 +63,9 @@ public:
     // Closes what is open, writes the counters left, the run's end and the indexes;
     // returns the file's size in bytes. Throws std::runtime_error if writing failed.
     uint64_t finish(uint64_t frames_done);
+    // Why writing the database failed during the run (SQLite's message: a full disk, ...), or
+    // empty: a failure stops the run where the recording next hands rows over.
+    std::string failure() const;
 
     // hvp::bus_observer
     void transaction_begins(int initiator, const tlm::tlm_generic_payload& tx) override;

@@ -283,4 +283,30 @@ TEST(recording, a_file_that_cannot_be_written_is_refused_before_the_run) {
     }
 }
 
+TEST(recording, a_disk_that_fills_during_the_run_stops_it_with_one_line_keeping_the_frames_done) {
+    // The recording grows some 3.7 MB a stereo frame: a file-size limit of 8 MB (the shell's
+    // ulimit, with the signal it sends ignored, so that the write fails as on a full disk) stops
+    // the database in the third frame. The run then ends with one line naming the file and why,
+    // status 1, and the frames finished before it kept, with report.json saying how many.
+    const fs::path out = scratch("full_disk"), db = scratch("full_disk.db");
+    fs::remove_all(out);
+    fs::remove(db);
+    const auto r = run_command("trap '' XFSZ; ulimit -f 8192; " + std::string(HARRIS_VP) +
+                               " --quiet --frames 8 --out " + out.string() + " --record " + db.string());
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("harris-vp: --record " + db.string() + ": SQLite: ", 0), 0u) << r.err;
+    const json report = json::parse(slurp(out / "report.json"));
+    const uint64_t done = report.at("frames_completed").get<uint64_t>();
+    EXPECT_GE(done, 1u);
+    EXPECT_LT(done, 8u);
+    EXPECT_NE(r.err.find("(stopped after " + std::to_string(done) + " of 8 frame(s)"), std::string::npos) << r.err;
+    for (uint64_t f = 0; f < done; ++f) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame%04llu", static_cast<unsigned long long>(f));
+        EXPECT_TRUE(fs::exists(out / name / "left.png")) << name;
+    }
+    fs::remove(db);
+}
+
 }  // namespace
