@@ -261,7 +261,11 @@ int sc_main(int argc, char** argv) {
         const bool on_edge = board.memory.time_of(after) == sc_time_stamp();
         board.memory.engine().settle(on_edge || after == 0 ? after : after - 1);
     }
-    if (tf) sc_close_vcd_trace_file(tf);
+    if (tf) {
+        sc_close_vcd_trace_file(tf);
+        const std::string why = hvp::app::vcd_write_failure(o.trace);
+        if (!why.empty() && failure.empty()) failure = "--trace " + o.trace + ": " + why;
+    }
     if (timeline) try {
             timeline->finish();
         } catch (const std::exception& e) {

@@ -240,7 +240,9 @@ public:
     }
     statement& add(double v) { return keep().set_real(v), *this; }
     statement& add(const std::string& v) { return keep().set_text(v), *this; }
-    statement& add(const char* v) { return keep().set_static(v), *this; }  // static text: not copied
+    // Static text (a literal, a name from a static table): kept as the pointer, which must stay
+    // valid until the writer has run the row; any other text goes in as a std::string.
+    statement& add(const char* v) { return keep().set_static(v), *this; }
     statement& null() { return keep().set_null(), *this; }
     void insert() {
         n_ = 0;

@@ -3,7 +3,30 @@
 #include "hvp/hw/cmod_regs.h"
 #include "ml501_board.h"
 
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/statvfs.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
 namespace hvp::app {
+
+std::string vcd_write_failure(const std::string& path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) return "the file is gone (" + std::string(std::strerror(errno)) + ")";
+    struct rlimit limit {};
+    if (::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+        uint64_t(st.st_size) >= uint64_t(limit.rlim_cur))
+        return "writing failed (File too large): the trace is incomplete";
+    struct statvfs fs {};
+    const std::string dir = std::filesystem::absolute(path).parent_path().string();
+    if (::statvfs(dir.c_str(), &fs) == 0 && (::geteuid() == 0 ? fs.f_bfree : fs.f_bavail) == 0)
+        return "writing failed (No space left on device): the trace is incomplete";
+    return "";
+}
 
 namespace {
 // VSYNC stays high for the frame's first 4 lines (the OV7725 frame timing figure;

@@ -19,6 +19,11 @@ class ml501_board;
 
 namespace hvp::app {
 
+// SystemC writes a VCD through a stream whose errors it never reports. After the trace file is
+// closed, a write that failed shows as a file that reached the process's file-size limit, or a
+// file system with no block left: then the trace lost its end. Why, or empty when neither holds.
+std::string vcd_write_failure(const std::string& path);
+
 class vcd_signals final : public run_observer {
 public:
     vcd_signals(sc_core::sc_trace_file* tf, hvp::ml501_board& board, uint64_t window_ps);

@@ -309,4 +309,29 @@ TEST(recording, a_disk_that_fills_during_the_run_stops_it_with_one_line_keeping_
     fs::remove(db);
 }
 
+TEST(trace, a_trace_cut_short_by_a_full_disk_is_reported_not_kept_silently) {
+    // SystemC writes the VCD and reports no failed write: with a 1 MB file-size limit the trace
+    // stops in the second frame, and the run says so (status 1) instead of ending as a clean one.
+    const fs::path out = scratch("full_trace"), vcd = scratch("full_trace.vcd");
+    fs::remove_all(out);
+    fs::remove(vcd);
+    const auto r = run_command("trap '' XFSZ; ulimit -f 2048; " + std::string(HARRIS_VP) +
+                               " --quiet --frames 4 --out " + out.string() + " --trace " + vcd.string());
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_EQ(
+        r.err.rfind("harris-vp: --trace " + vcd.string() +
+                        ": writing failed (File too large): the trace is incomplete (stopped after 4 of 4 frame(s)",
+                    0),
+        0u)
+        << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    // The same run with room for the trace is clean.
+    fs::remove_all(out);
+    const auto ok =
+        run_command(std::string(HARRIS_VP) + " --quiet --frames 4 --out " + out.string() + " --trace " + vcd.string());
+    EXPECT_EQ(ok.status, 0) << ok.err;
+    EXPECT_GT(fs::file_size(vcd), uint64_t(1) << 20);
+    fs::remove(vcd);
+}
+
 }  // namespace
