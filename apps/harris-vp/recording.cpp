@@ -123,8 +123,11 @@ private:
 // simulation's thread hands it jobs (a batch of rows to insert, a COMMIT) in order and goes on;
 // one thread runs them in that order, so every table gets its rows in the order they were made.
 // At most `depth` jobs wait: a writer that falls behind holds the simulation back rather than
-// hold the run's rows in memory. A job that fails (SQLite: the disk is full) stops the writer;
-// the next job handed over, or drain(), throws its error on the simulation's thread.
+// hold the run's rows in memory. A job that fails (SQLite: the disk is full) stops the writer,
+// and the next hand-over stops the simulation (sc_stop) instead of taking the job: the run then
+// ends with failure() as its reason. Nothing is thrown: an exception on a SystemC coroutine's
+// stack, or on the main one after the simulation ran, confuses AddressSanitizer's record of the
+// stacks (cmake/HvpTesting.cmake) and reads as a finding.
 class db_writer {
 public:
     db_writer() : thread_([this] { loop(); }) {}
@@ -139,31 +142,30 @@ public:
     db_writer(const db_writer&) = delete;
     db_writer& operator=(const db_writer&) = delete;
 
-    void run(std::function<void()> job) {
+    // False, and the simulation asked to stop (once), when an earlier job failed.
+    bool run(std::function<void()> job) {
         std::unique_lock<std::mutex> l(m_);
-        changed_.wait(l, [&] { return failure_ || jobs_.size() < depth; });
-        if (failure_) std::rethrow_exception(failure_);
+        changed_.wait(l, [&] { return failed_ || jobs_.size() < depth; });
+        if (failed_) {
+            if (!stop_asked_ && sc_core::sc_is_running()) sc_core::sc_stop();
+            stop_asked_ = true;
+            return false;
+        }
         jobs_.push_back(std::move(job));
         l.unlock();
         changed_.notify_all();
+        return true;
     }
     // What a failed job threw (its what()), or empty.
     std::string failure() {
         std::lock_guard<std::mutex> l(m_);
-        if (!failure_) return "";
-        try {
-            std::rethrow_exception(failure_);
-        } catch (const std::exception& e) {
-            return e.what();
-        } catch (...) {
-            return "unknown error";
-        }
+        return failure_;
     }
-    // Returns once every job handed over has run; throws the error of one that failed.
-    void drain() {
+    // Returns once every job handed over has run (true), or one failed (false).
+    bool drain() {
         std::unique_lock<std::mutex> l(m_);
-        changed_.wait(l, [&] { return failure_ || (jobs_.empty() && !busy_); });
-        if (failure_) std::rethrow_exception(failure_);
+        changed_.wait(l, [&] { return failed_ || (jobs_.empty() && !busy_); });
+        return !failed_;
     }
 
 private:
@@ -172,7 +174,7 @@ private:
         std::unique_lock<std::mutex> l(m_);
         for (;;) {
             changed_.wait(l, [&] { return stop_ || !jobs_.empty(); });
-            if (jobs_.empty() || failure_) {
+            if (jobs_.empty() || failed_) {
                 if (stop_) return;
                 jobs_.clear();  // after a failure nothing more goes in
                 continue;
@@ -182,15 +184,18 @@ private:
             busy_ = true;
             l.unlock();
             changed_.notify_all();
-            std::exception_ptr failed;
+            std::string why;
+            bool failed = false;
             try {
                 job();
+            } catch (const std::exception& e) {
+                failed = true, why = e.what();
             } catch (...) {
-                failed = std::current_exception();
+                failed = true, why = "unknown error";
             }
             l.lock();
             busy_ = false;
-            if (failed && !failure_) failure_ = failed;
+            if (failed && !failed_) failed_ = true, failure_ = why;
             changed_.notify_all();
         }
     }
@@ -198,8 +203,8 @@ private:
     std::mutex m_;
     std::condition_variable changed_;
     std::deque<std::function<void()>> jobs_;
-    bool stop_ = false, busy_ = false;
-    std::exception_ptr failure_;
+    bool stop_ = false, busy_ = false, stop_asked_ = false, failed_ = false;
+    std::string failure_;
     std::thread thread_;  // last: started once the rest is there
 };
 
@@ -621,7 +626,7 @@ void run_recording::frame_done(uint64_t) {
     s_->writer.run([db = &s_->db] { db->exec("COMMIT; BEGIN"); });
 }
 
-std::string run_recording::failure() const { return s_ ? s_->writer.failure() : ""; }
+std::string run_recording::failure() const { return s_ ? s_->writer.failure() : failure_; }
 
 uint64_t run_recording::finish(uint64_t frames_done) {
     auto& st = *s_;
@@ -630,7 +635,13 @@ uint64_t run_recording::finish(uint64_t frames_done) {
     for (int k = 0; k < 3; ++k) st.end_work(k, t);                // or with a device's work under way
     st.write_windows(t, true);
     st.flush_rows();
-    st.writer.drain();  // the connection is this thread's again
+    if (!st.writer.drain()) {  // the database could not be written: failure() says why, the run has it
+        failure_ = st.writer.failure();
+        st.board.system_bus.set_observer(nullptr);
+        s_.reset();
+        return 0;
+    }
+    // The connection is this thread's again.
     statement info(st.db, "INSERT INTO run_info VALUES (?,?)");
     info.add("frames_done").add(frames_done).insert();
     info.add("end_ps").add(t).insert();

@@ -61,7 +61,8 @@ public:
     // A frame is done: its rows are committed (one SQL transaction a frame).
     void frame_done(uint64_t frame);
     // Closes what is open, writes the counters left, the run's end and the indexes;
-    // returns the file's size in bytes. Throws std::runtime_error if writing failed.
+    // returns the file's size in bytes. Returns 0 when the database could not be written
+    // during the run (failure() says why); throws std::runtime_error if these last writes fail.
     uint64_t finish(uint64_t frames_done);
     // Why writing the database failed during the run (SQLite's message: a full disk, ...), or
     // empty: a failure stops the run where the recording next hands rows over.
@@ -81,6 +82,7 @@ public:
 private:
     struct state;
     std::unique_ptr<state> s_;
+    std::string failure_;  // failure() once the database is closed
 };
 
 }  // namespace hvp::app
