@@ -283,16 +283,22 @@ TEST(recording, a_file_that_cannot_be_written_is_refused_before_the_run) {
     }
 }
 
+// harris-vp with `args` under a file-size limit of `blocks` (the shell's ulimit: 512-byte blocks
+// in POSIX sh, Debian's dash), the signal the limit sends ignored, so that a write past it fails
+// with EFBIG as a write to a full disk fails.
+hvp::testing::process_result run_with_file_limit(unsigned blocks, const std::string& args) {
+    return run_command("trap '' XFSZ; ulimit -f " + std::to_string(blocks) + "; " + std::string(HARRIS_VP) + " " +
+                       args);
+}
+
 TEST(recording, a_disk_that_fills_during_the_run_stops_it_with_one_line_keeping_the_frames_done) {
-    // The recording grows some 3.7 MB a stereo frame: a file-size limit of 8 MB (the shell's
-    // ulimit, with the signal it sends ignored, so that the write fails as on a full disk) stops
-    // the database in the third frame. The run then ends with one line naming the file and why,
-    // status 1, and the frames finished before it kept, with report.json saying how many.
+    // The recording grows some 3.7 MB a stereo frame: a 4 MB file-size limit stops the database
+    // in the first frames. The run then ends with one line naming the file and why, status 1,
+    // and the frames finished before it kept, with report.json saying how many.
     const fs::path out = scratch("full_disk"), db = scratch("full_disk.db");
     fs::remove_all(out);
     fs::remove(db);
-    const auto r = run_command("trap '' XFSZ; ulimit -f 8192; " + std::string(HARRIS_VP) +
-                               " --quiet --frames 8 --out " + out.string() + " --record " + db.string());
+    const auto r = run_with_file_limit(8192, "--quiet --frames 8 --out " + out.string() + " --record " + db.string());
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(r.err.rfind("harris-vp: --record " + db.string() + ": SQLite: ", 0), 0u) << r.err;
@@ -315,8 +321,7 @@ TEST(trace, a_trace_cut_short_by_a_full_disk_is_reported_not_kept_silently) {
     const fs::path out = scratch("full_trace"), vcd = scratch("full_trace.vcd");
     fs::remove_all(out);
     fs::remove(vcd);
-    const auto r = run_command("trap '' XFSZ; ulimit -f 2048; " + std::string(HARRIS_VP) +
-                               " --quiet --frames 4 --out " + out.string() + " --trace " + vcd.string());
+    const auto r = run_with_file_limit(2048, "--quiet --frames 4 --out " + out.string() + " --trace " + vcd.string());
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_EQ(
         r.err.rfind("harris-vp: --trace " + vcd.string() +
