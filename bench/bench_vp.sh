@@ -88,10 +88,15 @@ TIME
 results=$out/results.txt
 : >"$results"
 # Interleaved: each round runs every case once, so that the machine's drift (tens of per cent
-# within minutes on a shared host) falls on all cases alike and their ratios hold.
+# within minutes on a shared host) falls on all cases alike and their ratios hold. The modes
+# take turns at going first (sequential first in even rounds, overlap in odd ones), so that a
+# drift within a round, or whatever the run before leaves in the host's caches, does not
+# always fall on the same mode.
 for ((r = 0; r < runs; ++r)); do
+  order="sequential overlap"
+  [ $((r % 2)) = 1 ] && order="overlap sequential"
   for name in "${names[@]}"; do
-    for mode in sequential overlap; do
+    for mode in $order; do
       # shellcheck disable=SC2086  # the inputs are words
       ts=$(run --frames "$short" --set fw.pipeline=$mode ${inputs[$name]} "$@")
       # shellcheck disable=SC2086

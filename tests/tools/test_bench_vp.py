@@ -77,6 +77,43 @@ class Script(unittest.TestCase):
             self.assertEqual(len(time), 1, p.stdout)
             self.assertIn("ms a frame, 95 % interval of the median", time[0])
 
+    def test_the_modes_take_turns_at_going_first(self):
+        # A stand-in harris-vp that logs the mode of each run and writes the one report field
+        # the script reads: the order of the runs is what this checks, not their times.
+        with tempfile.TemporaryDirectory() as build:
+            os.makedirs(os.path.join(build, "bin"))
+            log = os.path.join(build, "runs.log")
+            fake = os.path.join(build, "bin", "harris-vp")
+            with open(fake, "w") as f:
+                f.write("#!/bin/sh\n"
+                        "out=; mode=; prev=\n"
+                        "for a in \"$@\"; do\n"
+                        "  [ \"$prev\" = --out ] && out=$a\n"
+                        "  case $a in fw.pipeline=*) mode=${a#fw.pipeline=} ;; esac\n"
+                        "  prev=$a\n"
+                        "done\n"
+                        f"echo $mode >>{log}\n"
+                        "mkdir -p \"$out\"\n"
+                        "echo '{\"system\": {\"fps\": 1, \"frames_dropped\": 0}}' >\"$out/report.json\"\n")
+            os.chmod(fake, 0o755)
+            with tempfile.TemporaryDirectory() as tmp:
+                p = subprocess.run(["bash", os.path.join(BENCH, "bench_vp.sh"), "--runs", "4", "--short", "1", "--long",
+                                    "2"], env=dict(os.environ, TMPDIR=tmp, BUILD_DIR=build), capture_output=True,
+                                   text=True, timeout=120)
+                self.assertEqual(os.listdir(tmp), [], "bench_vp.sh left files behind")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            modes = open(log).read().split()
+        inputs = 2 if os.path.exists("/usr/share/doc/opencv-doc/examples/data/left01.jpg") else 1
+        per_round = 4 * inputs  # each input: each mode's short run and long run
+        self.assertEqual(len(modes), 4 * per_round)
+        firsts = [modes[r * per_round] for r in range(4)]
+        self.assertEqual(firsts, ["sequential", "overlap", "sequential", "overlap"])
+        for r in range(4):  # within a round, every input runs its two modes in the round's order
+            rnd = modes[r * per_round:(r + 1) * per_round]
+            for i in range(inputs):
+                self.assertEqual(rnd[4 * i:4 * i + 4], [firsts[r]] * 2 + [rnd[4 * i + 2]] * 2)
+                self.assertNotEqual(rnd[4 * i + 2], firsts[r])
+
     def test_bad_options_are_refused_in_one_line(self):
         for args, what in ((["--runs", "0"], "0 is not a whole number"), (["--short", "3", "--long", "2"], "must exceed"),
                            (["--frobnicate"], "unknown option --frobnicate")):
