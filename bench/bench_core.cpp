@@ -4,6 +4,7 @@
 //   build/bin/bench_core [--benchmark_repetitions=5 ...]
 #include "bench_args.h"
 #include "harris/pipeline.h"
+#include "imaging/memory_sources.h"
 #include "imaging/png_writer.h"
 #include "imaging/rgb555.h"
 #include "imaging/scene.h"
@@ -64,6 +65,18 @@ void png_encode_rgb555_frame(benchmark::State& state) {
     state.SetBytesProcessed(int64_t(state.iterations()) * int64_t(png.size()));
 }
 BENCHMARK(png_encode_rgb555_frame)->Unit(benchmark::kMicrosecond);
+
+// The built-in input's two sources as harris-vp makes them at start-up (--left/--right
+// scene:left, scene:right, the default): each renders its view of the textured scene.
+void scene_sources(benchmark::State& state) {
+    for (auto _ : state) {
+        auto left = hvp::make_scene_source(hvp::stereo_view::left);
+        auto right = hvp::make_scene_source(hvp::stereo_view::right);
+        benchmark::DoNotOptimize(left.get());
+        benchmark::DoNotOptimize(right.get());
+    }
+}
+BENCHMARK(scene_sources)->Unit(benchmark::kMillisecond);
 
 // Console output as usual, plus the ratio of the two means once both have run.
 class ratio_reporter : public benchmark::ConsoleReporter {

@@ -58,9 +58,8 @@ std::unique_ptr<frame_source> make_still_source(cv::Mat picture, std::string wha
 }
 
 std::unique_ptr<frame_source> make_scene_source(stereo_view view, uint64_t max_frames) {
-    const auto scene = imaging::make_textured_stereo_scene(640, 480);
     const bool left = view == stereo_view::left;
-    return make_still_source(left ? scene.left.bgr : scene.right.bgr,
+    return make_still_source(imaging::make_textured_scene_view(left ? 0 : 1).bgr,
                              left ? "built-in scene (left view)" : "built-in scene (right view)", max_frames);
 }
 

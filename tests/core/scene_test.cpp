@@ -52,6 +52,26 @@ TEST(scenes, built_in_scene_every_corner_found_within_one_pixel) {
     EXPECT_EQ(scene.corners.size(), 20u);
 }
 
+// A camera's source renders only its own view: the same pixels and corners as that view
+// of the whole textured scene, the left one for 0 and the right one for 1.
+TEST(scenes, one_textured_view_is_that_view_of_the_stereo_scene) {
+    for (auto [w, h] : {std::pair{640, 480}, {320, 240}}) {
+        const auto both = imaging::make_textured_stereo_scene(w, h);
+        const imaging::scene_view* views[2] = {&both.left, &both.right};
+        ASSERT_GT(cv::norm(both.left.bgr, both.right.bgr, cv::NORM_L1), 0);  // a swap would show
+        for (int v = 0; v < 2; ++v) {
+            const auto one = imaging::make_textured_scene_view(v, w, h);
+            ASSERT_EQ(one.bgr.size(), views[v]->bgr.size());
+            EXPECT_EQ(cv::norm(one.bgr, views[v]->bgr, cv::NORM_INF), 0) << "view " << v << " at " << w << "x" << h;
+            ASSERT_EQ(one.corners.size(), views[v]->corners.size());
+            for (std::size_t i = 0; i < one.corners.size(); ++i) {
+                EXPECT_EQ(one.corners[i].row, views[v]->corners[i].row);
+                EXPECT_EQ(one.corners[i].col, views[v]->corners[i].col);
+            }
+        }
+    }
+}
+
 TEST(scenes, built_in_scene_at_other_sizes) {
     for (auto [w, h] : {std::pair{320, 240}, {160, 120}}) {
         const auto scene = imaging::make_scene(w, h);

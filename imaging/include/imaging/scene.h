@@ -38,6 +38,8 @@ stereo_scene make_stereo_scene(int width = 640, int height = 480);
 // Harris threshold, so the corners (and the lists) are those of make_stereo_scene.
 // The camera models' built-in input.
 stereo_scene make_textured_stereo_scene(int width = 640, int height = 480);
+// One view of it (0 the left, 1 the right), for a camera that needs only its own.
+scene_view make_textured_scene_view(int view, int width = 640, int height = 480);
 
 // A chessboard of `squares` x `squares` cells of `cell` pixels, offset by `margin`
 // from the top-left of a width x height grey picture; its inner corners are the
