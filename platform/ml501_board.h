@@ -46,6 +46,9 @@ struct board_config {
     // Parts fitted on the board: a firmware developer can take one off to see the
     // firmware's error path (a sensor off the header, the DVI encoder absent).
     bool fit_left_sensor = true, fit_right_sensor = true, fit_dvi_encoder = true;
+    // Host threads for the accelerator's arithmetic (harris_accel::set_host_threads): how
+    // fast the simulation runs, never what it computes.
+    unsigned host_threads = 2;
     // The stereo matcher (issue 14): always on the board, idle unless the firmware starts it.
     stereo_timing stereo;
 };

@@ -216,6 +216,10 @@ config::registry make() {
                  "the sensors' output, set by the firmware over SCCB: vga 640x480, qvga 320x240 (COM7[6], the array "
                  "2x2-averaged); the whole board runs at it",
                  "OV7720 datasheet (COM7); Linux ov772x (QVGA window and timing)"));
+    r.add(integer("host.threads", b.host_threads, "threads", 1, 8,
+                  "host threads for the accelerator's arithmetic, the simulation's own included: a shared phase's "
+                  "rows are cut into that many bands computed at once; every result is the same for any number",
+                  "host (not a model parameter; docs/benchmarks.md)"));
     r.add(real("record.window_us", 10.0, "us", 0.1, 1000000,
                "window of --record's counters and --trace's DDR2 bandwidth (docs/observability.md)", "assumption"));
     add_stereo_params(r);
@@ -291,6 +295,7 @@ void apply(const config::settings& s, board_config& b, fw::job_config& j) {
     b.sensor_xclk_hz = s.integer("sensor.xclk_hz");
     b.right_sensor_offset = sc_core::sc_time(double(s.integer("sensor.right.phase_offset_ns")), sc_core::SC_NS);
     b.dvi_refresh_always = s.flag("display.refresh_always");
+    b.host_threads = unsigned(s.integer("host.threads"));
     b.fit_left_sensor = s.flag("board.fitted.left_sensor");
     b.fit_right_sensor = s.flag("board.fitted.right_sensor");
     b.fit_dvi_encoder = s.flag("board.fitted.dvi_encoder");

@@ -1,5 +1,6 @@
 #include "harris_accel.h"
 #include "direct_data.h"
+#include "host_workers.h"
 #include "hvp/hw/memory_map.h"
 #include "row_scheduler.h"
 
@@ -184,19 +185,26 @@ struct harris_accel::workspace {
     std::vector<std::array<std::vector<int32_t>, 3>> slot_planes;
     std::vector<std::vector<uint32_t>> slot_cm;
     std::vector<std::vector<uint8_t>> spare_out;
+    std::vector<uint16_t> raw_row;  // a raw row unpacked for the SOGP stage (a part of a split phase)
     workspace(uint32_t w, const harris::params& p)
         : width(w), threshold(p.threshold), sogp(w, p), cms(w, p), nms(w, p) {}
 };
 
 harris_accel::~harris_accel() = default;
 
-harris_accel::workspace& harris_accel::workspace_for(uint32_t width, uint32_t threshold) {
-    if (!workspace_ || workspace_->width != width || workspace_->threshold != threshold) {
+harris_accel::workspace& harris_accel::workspace_for(uint32_t width, uint32_t threshold, unsigned part) {
+    if (part_workspaces_.size() < part + 1) part_workspaces_.resize(part + 1);
+    std::unique_ptr<workspace>& ws = part ? part_workspaces_[part] : workspace_;
+    if (!ws || ws->width != width || ws->threshold != threshold) {
         harris::params p;
         p.threshold = threshold;
-        workspace_.reset(new workspace(width, p));
+        ws.reset(new workspace(width, p));
     }
-    return *workspace_;
+    return *ws;
+}
+
+void harris_accel::set_host_threads(unsigned threads) {
+    workers_.reset(threads > 1 ? new host_workers(threads) : nullptr);
 }
 
 struct harris_accel::shared_phase final : row_mover {
@@ -237,6 +245,7 @@ struct harris_accel::shared_phase final : row_mover {
     std::vector<sc_time> ready;
     bool widths_ok = true;
     const uint64_t overflow_before;
+    uint64_t parts_overflow = 0;  // the overflow counted by the other parts' stages (precompute_parts)
     // Where output row `row` is packed: straight into DDR2 when DMI allows (its write,
     // timed in write_outputs, then copies nothing), else into a buffer.
     uint8_t* output_for(int row) {
@@ -326,7 +335,9 @@ struct harris_accel::shared_phase final : row_mover {
         return b;
     }
     // The stages' overflow counts go on from phase to phase: this phase's are the growth.
-    uint64_t overflow() const { return sogp.overflow().total() + cms.overflow().total() - overflow_before; }
+    uint64_t overflow() const {
+        return sogp.overflow().total() + cms.overflow().total() - overflow_before + parts_overflow;
+    }
 
     // The row lands in its slot's BRs as the transfer delivers it, unpacked from the DDR2 row
     // (DMI) or from the payload's buffer: the SOGP module reads its BR's 16-bit words, the CM
@@ -417,6 +428,10 @@ struct harris_accel::shared_phase final : row_mover {
                 return false;
         }
         emitted_by_feed.assign(j.height + 1, 0);
+        // Twice as many bands as threads, taken by whichever thread is free (host_workers.h):
+        // a thread the host runs late then leaves its share to the others.
+        const unsigned parts = acc.workers_ ? std::min(2 * acc.workers_->threads(), j.height / min_part_rows) : 1;
+        if (parts > 1) return precompute_parts(parts, out);
         for (uint32_t i = 0; i < j.height; ++i) {
             // The next input row, and the output row the next feed emits, while this one is
             // computed (direct_data.h).
@@ -432,6 +447,119 @@ struct harris_accel::shared_phase final : row_mover {
         end_module_frame();
         emitted_by_feed[j.height] = uint32_t(emitted.size() - before);
         computed.swap(emitted);
+        precomputed = true;
+        return true;
+    }
+
+    // precompute() on several host threads (host_workers.h, harris_accel::set_host_threads):
+    // the phase's rows cut into `parts` bands, each computed by a stage of its own from
+    // the input rows its window needs (sh.window / 2 more on each side of the band, as a
+    // window reaches no further), keeping only the band's own outputs and corners. A
+    // stage's output row depends on the rows in its window alone, so every kept row is
+    // the one the whole frame gives; it is emitted at the same feed (a band starts with
+    // the rows before it, the last band ends the frame as the whole frame does), and the
+    // bands joined in order are the whole frame's output and corner order. Overflow is
+    // counted in the rows a stage computes, which are its band's (the extra rows are only
+    // fed, or emitted as the border's zeros and dropped). So bytes, corners, counts and
+    // clocks are those of one thread, whatever the number of threads.
+    static constexpr uint32_t min_part_rows = 32;
+    struct part_output {
+        std::vector<std::pair<int, uint32_t>> rows;  // kept output rows, each with the feed that emitted it
+        std::vector<harris::corner> corners;
+        bool widths_ok = true;
+        uint64_t overflow = 0;
+    };
+
+    // Rows [from, to) of the phase with workspace `pw`: no SystemC, no DMI lookup (the
+    // pointers are in computed_in and out), nothing shared with the other parts but the
+    // input rows, which every part only reads.
+    void compute_part(workspace& pw, uint32_t from, uint32_t to, const std::vector<uint8_t*>& out, part_output& po) {
+        const uint32_t halo = sh.window / 2;
+        const uint32_t first = from >= halo ? from - halo : 0;
+        const uint32_t end = to == j.height ? j.height : std::min(j.height, to + halo);
+        const uint64_t overflow_at_start = pw.sogp.overflow().total() + pw.cms.overflow().total();
+        uint32_t feed = first;
+        auto kept = [&](int stage_row) {
+            const int row = stage_row + int(first);
+            return row >= int(from) && row < int(to) ? row : -1;
+        };
+        const harris::sogp_row_sink on_part_sogp = [&](int r, const harris::sogp_row& v) {
+            const int row = kept(r);
+            if (row < 0) return;
+            po.widths_ok &= layout::pack_sogp(v.xx, v.yy, v.xy, w, out[row]);
+            po.rows.emplace_back(row, feed);
+        };
+        const harris::cm_row_sink on_part_cm = [&](int r, const uint32_t* v) {
+            const int row = kept(r);
+            if (row < 0) return;
+            layout::pack_cm(v, w, out[row]);
+            po.rows.emplace_back(row, feed);
+        };
+        const harris::corner_sink on_part_corner = [&](const harris::corner& c) {
+            harris::corner at = c;
+            at.row += int(first);
+            if (at.row >= int(from) && at.row < int(to)) po.corners.push_back(at);
+        };
+        pw.raw_row.resize(w);
+        if (j.phase == accel_regs::PHASE_CM) {
+            pw.slot_planes.resize(std::max<std::size_t>(pw.slot_planes.size(), slots));
+            for (auto& pl : pw.slot_planes)
+                for (auto& v : pl) v.resize(w);
+        }
+        if (j.phase == accel_regs::PHASE_NMS) {
+            pw.slot_cm.resize(std::max<std::size_t>(pw.slot_cm.size(), slots));
+            for (auto& v : pw.slot_cm) v.resize(w);
+        }
+        for (; feed < end; ++feed) {
+            if (feed + 1 < end) prefetch_bytes(computed_in[feed + 1], sh.in_bytes, false);
+            const uint8_t* in = computed_in[feed];
+            switch (j.phase) {
+            case accel_regs::PHASE_SOGP:
+                layout::unpack_raw(in, w, pw.raw_row.data());
+                pw.sogp.push_row(pw.raw_row.data(), w, on_part_sogp);
+                break;
+            case accel_regs::PHASE_CM: {
+                auto& pl = pw.slot_planes[feed % slots];
+                layout::unpack_sogp(in, w, pl[0].data(), pl[1].data(), pl[2].data());
+                pw.cms.push_row_in_place(harris::sogp_row{pl[0].data(), pl[1].data(), pl[2].data()}, w, on_part_cm);
+                break;
+            }
+            default: {
+                uint32_t* cm = pw.slot_cm[feed % slots].data();
+                layout::unpack_cm(in, w, cm);
+                pw.nms.push_row_in_place(cm, w, on_part_corner);
+            }
+            }
+        }
+        // The frame's end: the last band's bottom border, and for the others a reset of
+        // the stage (what it emits then lies past the band).
+        feed = j.height;
+        switch (j.phase) {
+        case accel_regs::PHASE_SOGP: pw.sogp.end_frame(on_part_sogp); break;
+        case accel_regs::PHASE_CM: pw.cms.end_frame(on_part_cm); break;
+        default: pw.nms.end_frame();
+        }
+        po.overflow = pw.sogp.overflow().total() + pw.cms.overflow().total() - overflow_at_start;
+    }
+
+    bool precompute_parts(unsigned parts, const std::vector<uint8_t*>& out) {
+        std::vector<part_output> po(parts);
+        std::vector<workspace*> pws(parts);
+        for (unsigned k = 0; k < parts; ++k) pws[k] = k ? &acc.workspace_for(w, j.threshold, k) : &ws;
+        acc.workers_->run(parts, [&](unsigned k) {
+            compute_part(*pws[k], uint32_t(uint64_t(j.height) * k / parts),
+                         uint32_t(uint64_t(j.height) * (k + 1) / parts), out, po[k]);
+        });
+        for (unsigned k = 0; k < parts; ++k) {
+            for (const auto& [row, feed] : po[k].rows) {
+                computed.push_back(output_row{row, out[row], {}});
+                ++emitted_by_feed[feed];
+            }
+            for (const auto& c : po[k].corners) acc.store_corner(j.image, c, st);
+            widths_ok &= po[k].widths_ok;
+            if (k) parts_overflow += po[k].overflow;  // part 0's stages are ws's, which overflow() reads
+        }
+        ++acc.banded_phases_;
         precomputed = true;
         return true;
     }

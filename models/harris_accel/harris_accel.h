@@ -32,6 +32,8 @@
 
 namespace hvp {
 
+class host_workers;  // host_workers.h
+
 // Where the clocks of one phase on one image went. cycles = initial_fill + pixels
 // + drain + fill_wait + mem_stall + final_writes (every clock is in exactly one bucket).
 struct phase_stats {
@@ -66,6 +68,13 @@ public:
     unsigned feeding_br_count() const { return unsigned(feeding_.size()); }
     unsigned block_ram_count() const;  // RAMB36 primitives: feeding + coordinate BRs
 
+    // Host threads a shared phase's arithmetic may use (1: the simulation's own only).
+    // Host-side only: bytes, corners, counts and clocks are the same for any number
+    // (host_workers.h; the parts are bands of rows, harris_accel.cpp, precompute_parts).
+    void set_host_threads(unsigned threads);
+    // Phases whose arithmetic was computed in bands on several threads (for tests).
+    uint64_t banded_phases() const { return banded_phases_; }
+
     // Called when a phase finishes (in the model's thread, at the time it finishes).
     void on_phase_done(std::function<void(const phase_stats&)> fn) { phase_done_ = std::move(fn); }
     // Called when a phase starts (phase, image), before its first transfer.
@@ -84,7 +93,9 @@ private:
     };
     struct shared_phase;  // the rows and moves of a shared-architecture phase (harris_accel.cpp)
     struct workspace;     // the modules' stages and row buffers, kept from phase to phase
-    workspace& workspace_for(uint32_t width, uint32_t threshold);
+    // Part 0's is the phase's own (workspace_); parts 1.. of a phase split over host
+    // threads have theirs.
+    workspace& workspace_for(uint32_t width, uint32_t threshold, unsigned part = 0);
     void write_ctrl(uint32_t v);
     uint32_t check(const job& j) const;
     void thread();
@@ -125,6 +136,9 @@ private:
     dmi_cache dmi_;           // the DDR2 rows, read and written in place
     thread_payload payload_;  // every transfer of the thread's
     std::unique_ptr<workspace> workspace_;
+    std::vector<std::unique_ptr<workspace>> part_workspaces_;  // [0] unused: part 0 works in workspace_
+    std::unique_ptr<host_workers> workers_;                    // null: one thread
+    uint64_t banded_phases_ = 0;
 
     // Registers (harris_accel_regs.h). CTRL.START is a strobe: write_ctrl() acts on it.
     reg32 ctrl_{*this,

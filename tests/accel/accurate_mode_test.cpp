@@ -91,6 +91,19 @@ void load_frame(bench& b, uint32_t w, uint32_t h, unsigned seed = 7, unsigned st
     }
 }
 
+// Every pixel its own colour: corners all over the frame.
+void load_noise(bench& b, uint32_t w, uint32_t h, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::vector<uint16_t> px(w);
+    const auto l = hvp::layout::layout_for(w);
+    std::vector<uint8_t> packed(l.raw_bytes);
+    for (uint32_t r = 0; r < h; ++r) {
+        for (auto& p : px) p = uint16_t(rng() & 0x7FFF);
+        hvp::layout::pack_raw(px.data(), w, packed.data());
+        b.memory.store().write(uint64_t(r) * 8192 + l.raw_offset, packed.data(), packed.size());
+    }
+}
+
 void run_phases(bench& b, uint32_t w, uint32_t h, outcome& o) {
     b.write(IMAGE_BASE, 0);
     b.write(ROW_STRIDE, 8192);
@@ -246,6 +259,44 @@ TEST(accurate_mode, a_phase_computed_first_sees_another_initiators_traffic_as_on
     expect_same_phases(in_place, d, copied, c, w, h);
     EXPECT_EQ(in_place.capture_done, copied.capture_done);
     EXPECT_EQ(in_place.mig.stats().syncs, copied.mig.stats().syncs);
+}
+
+// A shared phase's arithmetic cut into bands of rows on several host threads
+// (harris_accel::set_host_threads): the same clocks, transactions, bursts, DDR2 fields,
+// corner counts and coordinate BR, band by band in the order one thread gives, on a
+// frame of more corners than the BR holds (which ones are kept shows the order) and
+// bands of unequal height (203 rows: 4 bands with 2 threads, 6 with 3).
+TEST(accurate_mode, a_phase_computed_in_bands_on_host_threads_gives_what_one_thread_gives) {
+    const hvp::accel_timing t;
+    bench one("one", t), two("two", t), three("three", t);
+    two.accel.set_host_threads(2);
+    three.accel.set_host_threads(3);
+    const uint32_t w = 512, h = 203;
+    bench* boards[3] = {&one, &two, &three};
+    outcome o[3];
+    for (bench* b : boards) load_noise(*b, w, h, 5);
+    hvp::testing::run([&] {
+        sc_event done[3];
+        for (int i = 0; i < 3; ++i) sc_spawn([&, i] { run_phases(*boards[i], w, h, o[i]), done[i].notify(); });
+        wait(done[0] & done[1] & done[2]);
+    });
+    EXPECT_EQ(one.accel.banded_phases(), 0u);
+    EXPECT_EQ(two.accel.banded_phases(), 3u);  // SOGP, CM and NMS each in bands
+    EXPECT_EQ(three.accel.banded_phases(), 3u);
+    const auto& kept = one.accel.last_stats();
+    ASSERT_GT(kept.corners_found, t.coord_capacity);  // some dropped: the BR holds the first ones
+    for (bench* b : {&two, &three}) {
+        SCOPED_TRACE(b->name());
+        expect_same_phases(*b, o[b == &two ? 1 : 2], one, o[0], w, h);
+        EXPECT_EQ(b->accel.last_stats().corners_stored, kept.corners_stored);
+        EXPECT_EQ(b->accel.last_stats().corners_dropped, kept.corners_dropped);
+        for (uint32_t i = 0; i < kept.corners_stored; ++i) {
+            uint32_t want = 0, got = 0;
+            one.accel.coord_br(0).read(i * 4, &want, 4);
+            b->accel.coord_br(0).read(i * 4, &got, 4);
+            ASSERT_EQ(got, want) << "coordinate " << i;
+        }
+    }
 }
 
 }  // namespace

@@ -140,6 +140,46 @@ TEST(e2e, the_same_run_twice_gives_byte_identical_outputs) {
     EXPECT_EQ(ra, rb);
 }
 
+// host.threads changes how fast the accelerator's arithmetic is computed, never what the
+// board does: one, two and three threads give the same pictures, CSVs and report (all but
+// the wall time and the parameter itself), in both firmware modes, on two different pairs.
+TEST(e2e, host_threads_change_no_output) {
+    const fs::path in = scratch("threads_in");
+    fs::create_directories(in);
+    fs::copy_file(data_dir + "left01.jpg", in / "l_0.jpg");  // 447 corners
+    fs::copy_file(data_dir + "right02.jpg", in / "l_1.jpg");
+    fs::copy_file(data_dir + "right01.jpg", in / "r_0.jpg");  // 396
+    fs::copy_file(data_dir + "left02.jpg", in / "r_1.jpg");
+    const std::string pairs = "--left " + (in / "l_%d.jpg").string() + " --right " + (in / "r_%d.jpg").string();
+    for (const std::string mode : {"sequential", "overlap"}) {
+        SCOPED_TRACE(mode);
+        nlohmann::json first;
+        fs::path first_out;
+        for (const char* threads : {"1", "2", "3"}) {
+            const fs::path out = scratch(std::string("threads_") + mode + threads);
+            const auto r = run(HARRIS_VP, "--quiet --frames 2 " + pairs + " --set fw.pipeline=" + mode +
+                                              " --set host.threads=" + threads + " --out " + out.string());
+            ASSERT_EQ(r.status, 0) << r.err;
+            nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
+            EXPECT_EQ(report.at("config").at("host.threads").at("value"), std::stoi(threads));
+            report.erase("wall_seconds");
+            report.at("config").erase("host.threads");
+            if (first.is_null()) {
+                first = report, first_out = out;
+                continue;
+            }
+            EXPECT_EQ(report, first) << threads << " threads";
+            for (const char* f : {"frame0000/left.png", "frame0000/right.png", "frame0000/corners_left.csv",
+                                  "frame0000/corners_right.csv", "frame0001/left.png", "frame0001/right.png",
+                                  "frame0001/corners_left.csv", "frame0001/corners_right.csv"}) {
+                const std::string x = slurp(out / f);
+                EXPECT_FALSE(x.empty()) << f;
+                EXPECT_EQ(x, slurp(first_out / f)) << threads << " threads: " << f;
+            }
+        }
+    }
+}
+
 TEST(e2e, report_json_has_the_figures_users_read) {
     const fs::path out = scratch("report");
     ASSERT_EQ(run(HARRIS_VP, "--quiet --out " + out.string()).status, 0);

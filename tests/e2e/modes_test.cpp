@@ -43,6 +43,8 @@ const mode modes[] = {
     {"overlap_dedicated_50_mhz", "--set fw.pipeline=overlap --arch dedicated --clock-mhz 50"},
     {"mig_ratio_2", "--set mig.clock_ratio=2"},
     {"ddr2_800_ratio_4_call_order", "--ddr2 DDR2-800 --set mig.clock_ratio=4 --set mig.sync_quantum_clocks=0"},
+    {"one_host_thread", "--set host.threads=1"},
+    {"four_host_threads_overlap", "--set host.threads=4 --set fw.pipeline=overlap"},
 };
 
 hvp::testing::process_result run(const std::string& exe, const std::string& args) {

@@ -2,4 +2,5 @@ hvp_add_gtest(register_device_tests platform SYSTEMC SOURCES register_device_tes
 hvp_add_gtest(board_tests platform SYSTEMC SOURCES board_test.cpp LIBS hvp_board hvp_memory_sources)
 hvp_add_gtest(random_traffic_tests platform SYSTEMC SOURCES random_traffic_test.cpp LIBS hvp_board hvp_firmware hvp_memory_sources)
 hvp_add_gtest(register_tests platform SOURCES register_test.cpp LIBS hvp_registers)
+hvp_add_gtest(host_workers_tests platform SOURCES host_workers_test.cpp LIBS hvp_registers Threads::Threads)
 hvp_add_gtest(resources_tests platform SOURCES resources_test.cpp LIBS hvp_resources)
