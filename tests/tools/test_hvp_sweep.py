@@ -116,6 +116,18 @@ class SweepTest(unittest.TestCase):
         self.assertGreater(width, 100)
         self.assertGreater(height, 100)
 
+    def test_each_point_runs_on_one_host_thread_which_is_no_part_of_its_identity(self):
+        # Points run side by side, one a core: host.threads=1, and the second call above still
+        # reused them (host.* parameters change how fast a run goes, not what it gives).
+        folders = sorted(os.listdir(os.path.join(self.out, "points")))
+        self.assertGreaterEqual(len(folders), 4)
+        for point in folders:
+            with open(os.path.join(self.out, "points", point, "status.json")) as f:
+                command = json.load(f)["command"]
+            self.assertIn("host.threads=1", command, point)
+            with open(os.path.join(self.out, "points", point, "report.json")) as f:
+                self.assertEqual(json.load(f)["config"]["host.threads"]["value"], 1, point)
+
     def test_a_second_call_reuses_every_point(self):
         self.assertEqual(self.second.returncode, 0, self.second.stderr)
         self.assertIn("4 points (0 run, 4 reused, 0 failed)", self.second.stdout)

@@ -137,8 +137,19 @@ def report_input_key(entry):
     return entry.get("scene") or entry.get("fnv1a64", "")
 
 
+# Parameters of the host, not of the board (harris-vp --list-params: host.threads): they change
+# how fast a run goes, never what it gives, so they are no part of a point's identity.
+HOST_PREFIX = "host."
+
+# Each point runs in a process of its own, one a core: the accelerator's arithmetic on one
+# thread (a second would only take a core from the next point). A --set or --grid of
+# host.threads comes after this in the command, and wins.
+POINT_SETTINGS = ["--set", "host.threads=1"]
+
+
 def point_key(config, left_key, right_key, frames):
-    """The identity of a point: every parameter's effective value, both inputs' content, frames."""
+    """The identity of a point: every board parameter's effective value, both inputs' content, frames."""
+    config = {name: v for name, v in config.items() if not name.startswith(HOST_PREFIX)}
     return json.dumps({"config": config, "inputs": [left_key, right_key], "frames": frames}, sort_keys=True)
 
 

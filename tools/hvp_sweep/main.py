@@ -221,7 +221,7 @@ def run_points(c, s, exe, todo, rows, progress):
     futures, commands = {}, {}
     for p in todo:
         commands[p.id] = [exe, "--quiet", "--save-frames", "none", "--frames", str(s.frames),
-                          "--left", p.pair[1], "--right", p.pair[2]] + harris.set_args(p.settings)
+                          "--left", p.pair[1], "--right", p.pair[2]] + harris.POINT_SETTINGS + harris.set_args(p.settings)
         futures[c.submit(task.run_point, commands[p.id], folder(s, p), key=f"point-{p.id}", pure=False)] = p
     for f in as_completed(futures):
         p = futures[f]
