@@ -217,8 +217,9 @@ config::registry make() {
                  "2x2-averaged); the whole board runs at it",
                  "OV7720 datasheet (COM7); Linux ov772x (QVGA window and timing)"));
     r.add(integer("host.threads", b.host_threads, "threads", 1, 8,
-                  "host threads for the accelerator's arithmetic, the simulation's own included: a shared phase's "
-                  "rows are cut into that many bands computed at once; every result is the same for any number",
+                  "host threads for the accelerator's arithmetic, the simulation's own included (at most the cores "
+                  "harris-vp may run on): a shared phase's rows are cut into bands computed at once; every result "
+                  "is the same for any number",
                   "host (not a model parameter; docs/benchmarks.md)"));
     r.add(real("record.window_us", 10.0, "us", 0.1, 1000000,
                "window of --record's counters and --trace's DDR2 bandwidth (docs/observability.md)", "assumption"));

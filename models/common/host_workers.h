@@ -33,15 +33,21 @@
 #include <thread>
 #include <vector>
 
+#ifdef __linux__
+#include <sched.h>
+#endif
+
 namespace hvp {
 
 class host_workers {
 public:
     using clock = std::chrono::steady_clock;
 
-    // `threads` counts the calling thread: 1 runs every part on the caller.
+    // `threads` counts the calling thread: 1 runs every part on the caller. No more than
+    // the cores this process may run on (usable_cores()): a worker spinning on the core its
+    // caller needs would halve the caller's speed.
     explicit host_workers(unsigned threads, clock::duration spin = std::chrono::milliseconds(2))
-        : extra_(threads > 1 ? threads - 1 : 0), spin_(spin) {}
+        : extra_(std::min(threads, usable_cores()) > 1 ? std::min(threads, usable_cores()) - 1 : 0), spin_(spin) {}
     ~host_workers() {
         {
             std::lock_guard<std::mutex> l(m_);
@@ -54,6 +60,15 @@ public:
     host_workers& operator=(const host_workers&) = delete;
 
     unsigned threads() const { return extra_ + 1; }
+
+    // The cores the process may run on (its CPU affinity), at least 1.
+    static unsigned usable_cores() {
+#ifdef __linux__
+        cpu_set_t set;
+        if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+#endif
+        return std::max(1u, std::thread::hardware_concurrency());
+    }
 
     static constexpr unsigned max_parts = 0xFFFFF;
 

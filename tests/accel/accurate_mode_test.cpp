@@ -7,6 +7,7 @@
 #include "bus.h"
 #include "ddr2.h"
 #include "harris_accel.h"
+#include "host_workers.h"
 #include "mig.h"
 #include "reg_port.h"
 #include "row_layout.h"
@@ -281,8 +282,10 @@ TEST(accurate_mode, a_phase_computed_in_bands_on_host_threads_gives_what_one_thr
         wait(done[0] & done[1] & done[2]);
     });
     EXPECT_EQ(one.accel.banded_phases(), 0u);
-    EXPECT_EQ(two.accel.banded_phases(), 3u);  // SOGP, CM and NMS each in bands
-    EXPECT_EQ(three.accel.banded_phases(), 3u);
+    // SOGP, CM and NMS each in bands (on one core there is one thread, and no bands).
+    const uint64_t banded = hvp::host_workers::usable_cores() > 1 ? 3 : 0;
+    EXPECT_EQ(two.accel.banded_phases(), banded);
+    EXPECT_EQ(three.accel.banded_phases(), banded);
     const auto& kept = one.accel.last_stats();
     ASSERT_GT(kept.corners_found, t.coord_capacity);  // some dropped: the BR holds the first ones
     for (bench* b : {&two, &three}) {

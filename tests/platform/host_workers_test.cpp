@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <stdexcept>
@@ -30,7 +31,7 @@ void expect_each_part_once(hvp::host_workers& w, unsigned parts, unsigned jobs) 
 TEST(host_workers, every_part_of_every_job_runs_once) {
     for (unsigned threads : {1u, 2u, 4u}) {
         hvp::host_workers w(threads);
-        EXPECT_EQ(w.threads(), threads);
+        EXPECT_EQ(w.threads(), std::min(threads, hvp::host_workers::usable_cores()));
         for (unsigned parts : {1u, 2u, 3u, 7u, 64u}) {
             SCOPED_TRACE(std::to_string(threads) + " threads, " + std::to_string(parts) + " parts");
             expect_each_part_once(w, parts, 300);
@@ -50,7 +51,14 @@ TEST(host_workers, sleeping_workers_wake_for_the_next_job) {
     }
 }
 
+TEST(host_workers, no_more_threads_than_the_process_has_cores) {
+    EXPECT_GE(hvp::host_workers::usable_cores(), 1u);
+    EXPECT_EQ(hvp::host_workers(1000).threads(), hvp::host_workers::usable_cores());
+    EXPECT_EQ(hvp::host_workers(0).threads(), 1u);
+}
+
 TEST(host_workers, the_parts_run_at_once_on_several_threads) {
+    if (hvp::host_workers::usable_cores() < 2) GTEST_SKIP() << "one core: the workers are the caller";
     hvp::host_workers w(2, milliseconds(0));
     // Part 1 waits until part 0 has started and part 0 until part 1 has: only two
     // threads at once finish this.
