@@ -194,7 +194,9 @@ TEST_P(stereo_pairs, qvga_matches_equal_stereo_refs_qvga_in_both_orders) {
                                            " --set stereo.enable=true --set stereo.algorithm=" + GetParam());
         csvs[first] = slurp(out / "frame0000" / "matches.csv");
         EXPECT_EQ(csvs[first], stereo_ref(l + " " + r + " --qvga --algorithm " + GetParam())) << "left " << l;
-        if (first == 0) EXPECT_GT(rows_of(csvs[first]).size(), 50u);  // swapped, few disparities are positive
+        if (first == 0) {
+            EXPECT_GT(rows_of(csvs[first]).size(), 50u);  // swapped, few disparities are positive
+        }
     }
     EXPECT_NE(csvs[0], csvs[1]);
 }
