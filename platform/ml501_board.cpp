@@ -67,7 +67,7 @@ ml501_board::ml501_board(sc_module_name name, const board_config& cfg, std::uniq
       dvi_encoder("ch7301c"),
       display("display", dvi_encoder, clock_, cfg.dvi_refresh_always),
       cpu("controller", clock_, std::move(firmware)) {
-    accel.set_host_threads(cfg.host_threads);
+    accel.set_host_threads(cfg.host_threads, cfg.host_busy);
     // Sensors on their own SCCB buses (both answer 0x21); the encoder on the DVI I2C.
     if (cfg.fit_left_sensor) sccb_left_bus.attach(ov7720_regs::sccb_address, sensor_left);
     if (cfg.fit_right_sensor) sccb_right_bus.attach(ov7720_regs::sccb_address, sensor_right);

@@ -18,6 +18,7 @@
 #include "ov7720.h"
 #include "stereo_matcher.h"
 
+#include <atomic>
 #include <memory>
 #include <string>
 
@@ -49,6 +50,9 @@ struct board_config {
     // Host threads for the accelerator's arithmetic (harris_accel::set_host_threads): how
     // fast the simulation runs, never what it computes.
     unsigned host_threads = 2;
+    // The program's other threads at work (imaging/background_work.h), whose cores the
+    // accelerator's helpers leave them; null: none.
+    const std::atomic<int>* host_busy = nullptr;
     // The stereo matcher (issue 14): always on the board, idle unless the firmware starts it.
     stereo_timing stereo;
 };

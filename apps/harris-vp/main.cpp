@@ -26,6 +26,7 @@
 
 #include "hvp/fw/harris_job.h"
 #include "hvp/fw/pipelined_job.h"
+#include "imaging/background_work.h"
 #include "imaging/scene_pacing.h"
 #include "ml501_board.h"
 
@@ -75,7 +76,8 @@ int sc_main(int argc, char** argv) {
     hvp::fw::job_config job;
     job.frames = uint32_t(o.frames);
     hvp::board_config cfg;
-    hvp::app::apply(*o.params, cfg, job);  // every parameter (board_params.h)
+    hvp::app::apply(*o.params, cfg, job);         // every parameter (board_params.h)
+    cfg.host_busy = &imaging::background_work();  // the picture reader's and PNG writer's cores go first
     // Said before the run, not after a timeout (board_params.h).
     if (const std::string w = hvp::app::capture_timeout_warning(*o.params); !w.empty())
         SC_REPORT_WARNING("hvp/config", w.c_str());

@@ -1,4 +1,5 @@
 #include "imaging/frame_writer.h"
+#include "imaging/background_work.h"
 #include "imaging/png_deflate.h"
 
 #include <exception>
@@ -66,6 +67,7 @@ void frame_writer::write_front(std::unique_lock<std::mutex>& l, png_deflate_enco
     std::string why;
     if (enc) {
         try {
+            const background_work_scope working;
             enc->write(j.path, j.frame);
         } catch (const std::exception& e) {
             why = e.what();

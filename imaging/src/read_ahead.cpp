@@ -1,4 +1,5 @@
 #include "imaging/read_ahead.h"
+#include "imaging/background_work.h"
 
 #include <utility>
 
@@ -39,6 +40,7 @@ cv::Mat read_ahead_source::frame(uint64_t n) {
     }
     if (!have) {
         try {
+            const imaging::background_work_scope working;
             picture = inner_->frame(n);
         } catch (...) {
             failure = std::current_exception();
@@ -68,6 +70,7 @@ void read_ahead_source::loop() {
         cv::Mat picture;
         std::exception_ptr failure;
         try {
+            const imaging::background_work_scope working;
             picture = inner_->frame(n);
         } catch (...) {
             failure = std::current_exception();

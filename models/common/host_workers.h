@@ -46,8 +46,15 @@ public:
     // `threads` counts the calling thread: 1 runs every part on the caller. No more than
     // the cores this process may run on (usable_cores()): a worker spinning on the core its
     // caller needs would halve the caller's speed.
-    explicit host_workers(unsigned threads, clock::duration spin = std::chrono::milliseconds(2))
-        : extra_(std::min(threads, usable_cores()) > 1 ? std::min(threads, usable_cores()) - 1 : 0), spin_(spin) {}
+    // `others_busy` (may be null) counts the program's other threads at work: worker i takes
+    // parts only while a core is left for it beside the caller's and theirs (i + 1 < cores
+    // - busy), else it sleeps until the next job, so that its parts cost them nothing.
+    explicit host_workers(unsigned threads, const std::atomic<int>* others_busy = nullptr,
+                          clock::duration spin = std::chrono::milliseconds(2))
+        : cores_(usable_cores()),
+          extra_(std::min(threads, cores_) > 1 ? std::min(threads, cores_) - 1 : 0),
+          spin_(spin),
+          others_busy_(others_busy) {}
     ~host_workers() {
         {
             std::lock_guard<std::mutex> l(m_);
@@ -150,24 +157,32 @@ private:
         }
     }
 
+    // Whether worker `index` has a core of its own now.
+    bool core_free(unsigned index) const {
+        return !others_busy_ || int(index) + 1 < int(cores_) - others_busy_->load(std::memory_order_relaxed);
+    }
+
     void loop(unsigned index) {
         slot& s = *slots_[index];
         uint64_t seen = 0;
         for (;;) {
-            if (!spin_until([&] { return s.ticket.load() != seen || stop_.load(); })) {
+            const bool job = spin_until([&] { return s.ticket.load() != seen || stop_.load() || !core_free(index); });
+            if (stop_.load()) return;
+            if (!job || s.ticket.load() == seen) {  // spun out, or its core is wanted: sleep
                 std::unique_lock<std::mutex> l(m_);
                 sleepers_.fetch_add(1);
                 start_.wait(l, [&] { return stop_.load() || s.ticket.load() != seen; });
                 sleepers_.fetch_sub(1);
+                if (stop_.load()) return;
             }
-            if (stop_.load()) return;
             seen = s.ticket.load();
-            take_parts();
+            if (core_free(index)) take_parts();
         }
     }
 
-    const unsigned extra_;
+    const unsigned cores_, extra_;
     const clock::duration spin_;
+    const std::atomic<int>* const others_busy_;
     std::vector<std::unique_ptr<slot>> slots_;  // one a worker
     std::vector<std::thread> threads_;
     std::mutex m_;

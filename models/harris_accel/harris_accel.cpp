@@ -203,8 +203,8 @@ harris_accel::workspace& harris_accel::workspace_for(uint32_t width, uint32_t th
     return *ws;
 }
 
-void harris_accel::set_host_threads(unsigned threads) {
-    workers_.reset(threads > 1 ? new host_workers(threads) : nullptr);
+void harris_accel::set_host_threads(unsigned threads, const std::atomic<int>* others_busy) {
+    workers_.reset(threads > 1 ? new host_workers(threads, others_busy) : nullptr);
 }
 
 struct harris_accel::shared_phase final : row_mover {

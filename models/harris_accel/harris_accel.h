@@ -26,6 +26,7 @@
 
 #include <tlm_utils/simple_initiator_socket.h>
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -71,7 +72,9 @@ public:
     // Host threads a shared phase's arithmetic may use (1: the simulation's own only).
     // Host-side only: bytes, corners, counts and clocks are the same for any number
     // (host_workers.h; the parts are bands of rows, harris_accel.cpp, precompute_parts).
-    void set_host_threads(unsigned threads);
+    // `others_busy` (may be null): how many of the program's other threads are working, whose
+    // cores the helpers then leave them (host_workers.h).
+    void set_host_threads(unsigned threads, const std::atomic<int>* others_busy = nullptr);
     // Phases whose arithmetic was computed in bands on several threads (for tests).
     uint64_t banded_phases() const { return banded_phases_; }
 

@@ -42,9 +42,9 @@ TEST(host_workers, every_part_of_every_job_runs_once) {
 // Workers that no longer spin (no spin at all, or a job after their spin ran out) sleep
 // and are woken by the next job.
 TEST(host_workers, sleeping_workers_wake_for_the_next_job) {
-    hvp::host_workers no_spin(3, milliseconds(0));
+    hvp::host_workers no_spin(3, nullptr, milliseconds(0));
     expect_each_part_once(no_spin, 6, 300);
-    hvp::host_workers short_spin(2, milliseconds(1));
+    hvp::host_workers short_spin(2, nullptr, milliseconds(1));
     for (int i = 0; i < 3; ++i) {
         std::this_thread::sleep_for(milliseconds(5));
         expect_each_part_once(short_spin, 4, 1);
@@ -59,7 +59,7 @@ TEST(host_workers, no_more_threads_than_the_process_has_cores) {
 
 TEST(host_workers, the_parts_run_at_once_on_several_threads) {
     if (hvp::host_workers::usable_cores() < 2) GTEST_SKIP() << "one core: the workers are the caller";
-    hvp::host_workers w(2, milliseconds(0));
+    hvp::host_workers w(2, nullptr, milliseconds(0));
     // Part 1 waits until part 0 has started and part 0 until part 1 has: only two
     // threads at once finish this.
     std::atomic<int> started{0};
@@ -79,6 +79,34 @@ TEST(host_workers, the_parts_run_at_once_on_several_threads) {
     });
     EXPECT_TRUE(both.load());
     EXPECT_NE(ran[0], ran[1]);
+}
+
+// While the program's other threads hold the cores beside the caller's, the workers take
+// no part: the caller runs them all; once those threads are done, the workers help again.
+TEST(host_workers, workers_leave_the_cores_the_programs_other_threads_use) {
+    if (hvp::host_workers::usable_cores() != 2) GTEST_SKIP() << "written for two cores";
+    std::atomic<int> busy{1};
+    hvp::host_workers w(2, &busy);
+    const std::thread::id caller = std::this_thread::get_id();
+    for (int job = 0; job < 50; ++job) {
+        std::atomic<unsigned> elsewhere{0};
+        w.run(8, [&](unsigned) {
+            if (std::this_thread::get_id() != caller) elsewhere.fetch_add(1);
+            std::this_thread::sleep_for(std::chrono::microseconds(200));
+        });
+        ASSERT_EQ(elsewhere.load(), 0u) << "job " << job;
+    }
+    busy = 0;
+    unsigned helped = 0;
+    for (int job = 0; job < 50 && !helped; ++job) {
+        std::atomic<unsigned> elsewhere{0};
+        w.run(8, [&](unsigned) {
+            if (std::this_thread::get_id() != caller) elsewhere.fetch_add(1);
+            std::this_thread::sleep_for(std::chrono::microseconds(200));
+        });
+        helped += elsewhere.load();
+    }
+    EXPECT_GT(helped, 0u);
 }
 
 TEST(host_workers, one_thread_runs_the_parts_in_order_on_the_caller) {
