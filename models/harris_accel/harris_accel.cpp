@@ -428,40 +428,23 @@ struct harris_accel::shared_phase final : row_mover {
                 return false;
         }
         emitted_by_feed.assign(j.height + 1, 0);
-        // Twice as many bands as threads, taken by whichever thread is free (host_workers.h):
-        // a thread the host runs late then leaves its share to the others.
-        const unsigned parts = acc.workers_ ? std::min(2 * acc.workers_->threads(), j.height / min_part_rows) : 1;
-        if (parts > 1) return precompute_parts(parts, out);
-        for (uint32_t i = 0; i < j.height; ++i) {
-            // The next input row, and the output row the next feed emits, while this one is
-            // computed (direct_data.h).
-            if (i + 1 < j.height) prefetch_bytes(computed_in[i + 1], sh.in_bytes, false);
-            if (sh.out_bytes && i + 1 >= sh.window / 2 && i + 1 - sh.window / 2 < j.height)
-                prefetch_bytes(out[i + 1 - sh.window / 2], sh.out_bytes, true);
-            const std::size_t before = emitted.size();
-            unpack_row(i, computed_in[i]);
-            push_row(i);
-            emitted_by_feed[i] = uint32_t(emitted.size() - before);
-        }
-        const std::size_t before = emitted.size();
-        end_module_frame();
-        emitted_by_feed[j.height] = uint32_t(emitted.size() - before);
-        computed.swap(emitted);
-        precomputed = true;
-        return true;
+        // With host threads, twice as many bands as threads, taken by whichever thread is free
+        // (host_workers.h): a thread the host runs late then leaves its share to the others.
+        // Without, the whole frame is one band.
+        const unsigned parts =
+            acc.workers_ ? std::max(1u, std::min(2 * acc.workers_->threads(), j.height / min_part_rows)) : 1;
+        return precompute_parts(parts, out);
     }
 
-    // precompute() on several host threads (host_workers.h, harris_accel::set_host_threads):
-    // the phase's rows cut into `parts` bands, each computed by a stage of its own from
-    // the input rows its window needs (sh.window / 2 more on each side of the band, as a
-    // window reaches no further), keeping only the band's own outputs and corners. A
-    // stage's output row depends on the rows in its window alone, so every kept row is
-    // the one the whole frame gives; it is emitted at the same feed (a band starts with
-    // the rows before it, the last band ends the frame as the whole frame does), and the
-    // bands joined in order are the whole frame's output and corner order. Overflow is
-    // counted in the rows a stage computes, which are its band's (the extra rows are only
-    // fed, or emitted as the border's zeros and dropped). So bytes, corners, counts and
-    // clocks are those of one thread, whatever the number of threads.
+    // precompute() in bands, on several host threads (host_workers.h,
+    // harris_accel::set_host_threads): the phase's rows cut into `parts` bands, each computed by a stage of its own
+    // from the input rows its window needs (sh.window / 2 more on each side of the band, as a window reaches no
+    // further), keeping only the band's own outputs and corners. A stage's output row depends on the rows in its window
+    // alone, so every kept row is the one the whole frame gives; it is emitted at the same feed (a band starts with the
+    // rows before it, the last band ends the frame as the whole frame does), and the bands joined in order are the
+    // whole frame's output and corner order. Overflow is counted in the rows a stage computes, which are its band's
+    // (the extra rows are only fed, or emitted as the border's zeros and dropped). So bytes, corners, counts and clocks
+    // are those of one thread, whatever the number of threads.
     static constexpr uint32_t min_part_rows = 32;
     struct part_output {
         std::vector<std::pair<int, uint32_t>> rows;  // kept output rows, each with the feed that emitted it
@@ -511,7 +494,11 @@ struct harris_accel::shared_phase final : row_mover {
             for (auto& v : pw.slot_cm) v.resize(w);
         }
         for (; feed < end; ++feed) {
+            // The next input row, and the output row the next feed emits, while this one is
+            // computed (direct_data.h).
             if (feed + 1 < end) prefetch_bytes(computed_in[feed + 1], sh.in_bytes, false);
+            if (sh.out_bytes && feed + 1 >= from + halo && feed + 1 - halo < to)
+                prefetch_bytes(out[feed + 1 - halo], sh.out_bytes, true);
             const uint8_t* in = computed_in[feed];
             switch (j.phase) {
             case accel_regs::PHASE_SOGP:
@@ -546,10 +533,14 @@ struct harris_accel::shared_phase final : row_mover {
         std::vector<part_output> po(parts);
         std::vector<workspace*> pws(parts);
         for (unsigned k = 0; k < parts; ++k) pws[k] = k ? &acc.workspace_for(w, j.threshold, k) : &ws;
-        acc.workers_->run(parts, [&](unsigned k) {
+        const auto band = [&](unsigned k) {
             compute_part(*pws[k], uint32_t(uint64_t(j.height) * k / parts),
                          uint32_t(uint64_t(j.height) * (k + 1) / parts), out, po[k]);
-        });
+        };
+        if (parts > 1)
+            acc.workers_->run(parts, band);
+        else
+            band(0);
         for (unsigned k = 0; k < parts; ++k) {
             for (const auto& [row, feed] : po[k].rows) {
                 computed.push_back(output_row{row, out[row], {}});
@@ -559,7 +550,7 @@ struct harris_accel::shared_phase final : row_mover {
             widths_ok &= po[k].widths_ok;
             if (k) parts_overflow += po[k].overflow;  // part 0's stages are ws's, which overflow() reads
         }
-        ++acc.banded_phases_;
+        if (parts > 1) ++acc.banded_phases_;
         precomputed = true;
         return true;
     }
